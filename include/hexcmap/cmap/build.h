@@ -1,0 +1,43 @@
+// hexcmap/cmap/build.h -- Hex_mesh arrays -> Hex_map, with the input checks
+// that a combinatorial map cannot express.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hexcmap/cmap/build_error.h"
+#include "hexcmap/cmap/hex_map.h"
+#include "hexcmap/io/hex_mesh.h"
+
+namespace hexcmap {
+
+struct Build_report {
+  std::vector<std::string> warnings;
+  std::size_t reoriented_hexes = 0;  ///< hexes whose order was mirrored back
+  std::size_t boundary_faces = 0;
+  std::size_t interior_faces = 0;
+};
+
+/// Checks the combinatorics of `mesh` and builds `map` from it by creating
+/// 24 darts per hex and linking beta1/beta2 inside each hex and beta3 across
+/// matched quads (faces matched by their vertex sets).
+///
+/// Rejected with Build_error (map left empty):
+///  - a vertex id out of range, or a hex repeating a vertex;
+///  - a quad shared by three or more hexes; a hex glued to itself;
+///    two hexes sharing more than one quad (duplicate hexes);
+///  - hexes whose vertex order is mirrored against their neighbours (the
+///    smaller class is listed);
+///  - a non-manifold edge (hexes meeting along an edge with no quad between)
+///    or a non-manifold vertex (hexes meeting only at a vertex).
+/// A connected component whose hexes are all mirrored (its boundary encloses
+/// a negative volume) is re-oriented in `mesh` with a warning.  Geometric
+/// inversion of single hexes is not an error here (see quality/).
+///
+/// \post on success: check_validity(map) holds; map.vertices[i] holds
+///       mesh.points[i] with Vertex_data::id == i; map.hex_darts[h] is the
+///       frame dart of hex h (hex_corners gives mesh.hexes[h]).
+Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map);
+
+}  // namespace hexcmap

@@ -1,0 +1,118 @@
+// hexcmap/cmap/hex_map.h -- the hex mesh as a CGAL 3D combinatorial map.
+//
+// Hex_map is a CGAL::Linear_cell_complex_for_combinatorial_map<3,3> with a
+// point on every vertex, plus the two tables that tie it to the file's ids:
+// one vertex attribute per input vertex, one "frame dart" per input hex.
+//
+// Dart conventions (checked by check_validity, cmap/validity.h):
+//  * 24 darts per hex, 4 per quad; beta1 turns around a quad, beta2 joins
+//    the two quads of one hex at an edge, beta3 joins the quads of two
+//    neighbouring hexes; beta2 and beta3 reverse the edge direction.
+//  * A dart's vertex is its origin; the dart runs from vertex(d) to
+//    vertex(beta1(d)).
+//  * Quads point into their hex (CGAL's make_hexahedron convention): the
+//    right-hand normal of a quad's beta1 cycle points into the hex.
+//  * Dart_info holds the id of the dart's hex (its index in the input) and
+//    the dart's slot 0..23 in that hex at build time.
+//
+// This header includes CGAL's map: include it only from translation units
+// that walk darts.  Plain-array interfaces live in io/ and report/.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <CGAL/Linear_cell_complex_for_combinatorial_map.h>
+#include <CGAL/Simple_cartesian.h>
+
+namespace hexcmap {
+
+/// Information stored in each dart (8 bytes, free: it fills the padding).
+struct Dart_data {
+  std::uint32_t hex = 0;   ///< id of the hex (volume) this dart belongs to
+  std::uint32_t slot = 0;  ///< 0..23: 4 * (face of hex_faces_outward) + position
+  friend bool operator==(const Dart_data&, const Dart_data&) = default;
+};
+
+/// Information stored on each vertex attribute.
+struct Vertex_data {
+  std::uint32_t id = 0;    ///< index into Hex_mesh::points
+  std::uint32_t flags = 0; ///< Vertex_flag bits, set by analyses that need them
+  friend bool operator==(const Vertex_data&, const Vertex_data&) = default;
+};
+
+enum Vertex_flag : std::uint32_t {
+  on_boundary = 1u << 0,
+  on_singular_curve = 1u << 1,
+  singular_node = 1u << 2,
+};
+
+struct Hex_map_items {
+  template <class LCC>
+  struct Dart_wrapper {
+    using Dart_info = Dart_data;
+    using Vertex_attribute = CGAL::Cell_attribute_with_point<LCC, Vertex_data>;
+    using Attributes = std::tuple<Vertex_attribute>;
+  };
+};
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Lcc = CGAL::Linear_cell_complex_for_combinatorial_map<
+    3, 3, CGAL::Linear_cell_complex_traits<3, Kernel>, Hex_map_items>;
+using Dart = Lcc::Dart_handle;                 // CGAL 5.6+: Dart_descriptor
+using Dart_const = Lcc::Dart_const_handle;
+using Vertex_handle = Lcc::Vertex_attribute_handle;
+using Vertex_const_handle = Lcc::Vertex_attribute_const_handle;
+using Map_point = Lcc::Point;
+
+/// The hex mesh as a 3-map.  Tables are indexed by the Hex_mesh ids the map
+/// was built from; they stay valid while the map is not changed by surgery.
+struct Hex_map {
+  Lcc lcc;
+  std::vector<Vertex_handle> vertices;  ///< vertex id -> attribute
+  std::vector<Dart> hex_darts;          ///< hex id -> frame dart (see hex_corners)
+
+  std::size_t number_of_vertices() const { return vertices.size(); }
+  std::size_t number_of_hexes() const { return hex_darts.size(); }
+
+  Hex_map() = default;
+  Hex_map(const Hex_map&) = delete;             // handles would dangle
+  Hex_map& operator=(const Hex_map&) = delete;
+
+  void clear() {
+    lcc.clear();
+    vertices.clear();
+    hex_darts.clear();
+  }
+};
+
+// ---- small walks, named as in CGAL (bXY = beta X then beta Y) ---------------
+
+inline std::uint32_t vertex_id(const Lcc& m, Dart_const d) {
+  return m.info<0>(d).id;
+}
+inline std::uint32_t hex_id(const Lcc& m, Dart_const d) { return m.info(d).hex; }
+
+/// Local frame of a hex.  For a dart d, the hex of d is read as the unit cube
+/// of io/hex_mesh.h with d the dart of the bottom quad 0-1-2-3 that runs from
+/// corner 0 to corner 1:
+///
+///          7 ________ 6      c0 = v(d)            c1 = v(b1 d)
+///           /|      /|       c2 = v(b11 d)        c3 = v(b0 d)
+///          / |     / |       c4 = v(b211 d)       c5 = v(b20 d)
+///       4 /__|____/5 |       c7 = v(b211 2 11 d)  c6 = v(b211 2 0 d)
+///         |  |____|__|       (v = vertex, i.e. origin of the dart; betas
+///         | / 3   | / 2       apply left to right as in CGAL's beta(d,2,1,1):
+///         |/______|/          b211 d = beta1(beta1(beta2(d))))
+///         0   d->  1
+///
+/// \pre d is a dart of a combinatorial hexahedron.
+/// \post for the frame dart of hex h (Hex_map::hex_darts[h]) the corner ids
+///       equal the input's 8 vertex ids in file order; tested face by face.
+std::array<Dart, 8> hex_corner_darts(Lcc& m, Dart d);
+
+/// Vertex ids of the 8 corners in the frame of d (see hex_corner_darts).
+std::array<std::uint32_t, 8> hex_corners(const Lcc& m, Dart_const d);
+
+}  // namespace hexcmap

@@ -1,0 +1,12 @@
+add_subdirectory(io)
+add_subdirectory(quality)
+add_subdirectory(cmap)
+add_subdirectory(singularity)
+add_subdirectory(report)
+add_subdirectory(generate)
+
+# The umbrella target users link.
+add_library(hexcmap INTERFACE)
+add_library(hexcmap::hexcmap ALIAS hexcmap)
+target_link_libraries(hexcmap INTERFACE hexcmap_io hexcmap_quality hexcmap_cmap
+                                        hexcmap_singularity hexcmap_report hexcmap_generate)

@@ -1,0 +1,11 @@
+# cmap: the Hex_map type, its builder, local frame and validity.
+add_library(hexcmap_cmap
+  face_matching.cpp   # no CGAL
+  hex_map.cpp
+  build.cpp
+  validity.cpp)
+target_include_directories(hexcmap_cmap PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(hexcmap_cmap PUBLIC CGAL::CGAL hexcmap_io PRIVATE hexcmap_warnings)
+if(HEXCMAP_FULL_CHECKS)
+  target_compile_definitions(hexcmap_cmap PUBLIC HEXCMAP_FULL_CHECKS=1)
+endif()

@@ -1,0 +1,104 @@
+#include "hexcmap/cmap/build.h"
+
+#include "face_matching.h"
+#include "local_hex.h"
+
+namespace hexcmap {
+namespace {
+
+/// Walk from slot 0 of a hex to slot s with beta1 / beta2 only (hex-local).
+Dart dart_at_slot(Lcc& m, Dart frame, int s) {
+  // Slot 4f+i: reach face f's slot 4f, then beta1 i times.  The first slot of
+  // each face is reached from slot 0 through a fixed short path, found once.
+  struct Paths {
+    std::array<std::array<int, 6>, 6> ops{};  // sequence of 1 / 2, 0-terminated
+    Paths() {
+      std::array<int, 24> parent{}, via{};
+      parent.fill(-1);
+      parent[0] = 0;
+      std::array<int, 24> queue{};
+      int head = 0, tail = 0;
+      queue[tail++] = 0;
+      while (head < tail) {
+        const int s = queue[head++];
+        for (const int op : {1, 2}) {
+          const int t = op == 1 ? local_hex::next(s) : local_hex::beta2[s];
+          if (parent[t] >= 0) continue;
+          parent[t] = s, via[t] = op, queue[tail++] = t;
+        }
+      }
+      for (int f = 0; f < 6; ++f) {
+        std::array<int, 6> rev{};
+        int n = 0;
+        for (int s = 4 * f; s != 0; s = parent[s]) rev[n++] = via[s];
+        for (int i = 0; i < n; ++i) ops[f][i] = rev[n - 1 - i];
+      }
+    }
+  };
+  static const Paths paths;
+  Dart d = frame;
+  for (const int op : paths.ops[s / 4]) {
+    if (op == 0) break;
+    d = m.beta(d, op);
+  }
+  for (int i = 0; i < s % 4; ++i) d = m.beta(d, 1);
+  return d;
+}
+
+}  // namespace
+
+Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
+  map.clear();
+  Build_report report;
+  detail::Face_matching matching = detail::match_faces(mesh);
+  report.reoriented_hexes = detail::orient_consistently(mesh, matching, report.warnings);
+  if (report.reoriented_hexes > 0) matching = detail::match_faces(mesh);
+  detail::check_manifold(mesh, matching);
+  report.boundary_faces = matching.boundary_faces;
+  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
+
+  Lcc& m = map.lcc;
+  map.vertices.reserve(mesh.points.size());
+  for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
+    const auto& p = mesh.points[v];
+    map.vertices.push_back(m.create_vertex_attribute(Map_point(p[0], p[1], p[2])));
+    m.info_of_attribute<0>(map.vertices.back()) = Vertex_data{v, 0};
+  }
+  map.hex_darts.reserve(mesh.hexes.size());
+  std::array<Dart, 24> d;
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h) {
+    const auto& hv = mesh.hexes[h];
+    for (int s = 0; s < 24; ++s) {
+      d[s] = m.create_dart(map.vertices[hv[local_hex::origin(s)]]);
+      m.info(d[s]) = Dart_data{h, static_cast<std::uint32_t>(s)};
+    }
+    for (int s = 0; s < 24; ++s) {
+      m.basic_link_beta_1(d[s], d[local_hex::next(s)]);
+      if (local_hex::beta2[s] > s) m.basic_link_beta_for_involution<2>(d[s], d[local_hex::beta2[s]]);
+    }
+    map.hex_darts.push_back(d[0]);
+    // Glue to the already built neighbours: the dart a->b of this quad meets
+    // the dart b->a of the neighbour's quad.
+    for (int f = 0; f < 6; ++f) {
+      const std::uint32_t o = matching.opposite[6 * h + f];
+      if (o == detail::no_face || o / 6 > h) continue;
+      const auto& nv = mesh.hexes[o / 6];
+      const Dart other_first = dart_at_slot(m, map.hex_darts[o / 6], 4 * static_cast<int>(o % 6));
+      for (int i = 0; i < 4; ++i) {
+        const int s = 4 * f + i;
+        Dart e = other_first;
+        for (int j = 0; j < 4; ++j, e = m.beta(e, 1)) {
+          const int t = 4 * static_cast<int>(o % 6) + j;
+          if (nv[local_hex::origin(t)] == hv[local_hex::target(s)] &&
+              nv[local_hex::target(t)] == hv[local_hex::origin(s)]) {
+            m.basic_link_beta_for_involution<3>(d[s], e);
+            break;
+          }
+        }
+      }
+    }
+  }
+  return report;
+}
+
+}  // namespace hexcmap

@@ -1,0 +1,265 @@
+#include "face_matching.h"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+#include "hexcmap/cmap/build.h"
+#include "local_hex.h"
+
+namespace hexcmap::detail {
+namespace {
+
+using Key = std::array<std::uint32_t, 4>;
+
+Key face_vertices(const Hex_mesh& mesh, std::uint32_t fs) {
+  const auto& h = mesh.hexes[fs / 6];
+  const auto& o = hex_faces_outward[fs % 6];
+  return {h[o[0]], h[o[1]], h[o[2]], h[o[3]]};
+}
+
+Key sorted_key(Key k) {
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+std::string face_name(const Key& k) {
+  std::ostringstream s;
+  s << "quad (" << k[0] << ' ' << k[1] << ' ' << k[2] << ' ' << k[3] << ')';
+  return s.str();
+}
+
+std::string id_list(const std::vector<std::uint32_t>& ids, std::size_t shown = 12) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < ids.size() && i < shown; ++i) s << (i ? ", " : "") << ids[i];
+  if (ids.size() > shown) s << ", ... (" << ids.size() << " in all)";
+  return s.str();
+}
+
+/// +1 when the two outward cycles run opposite ways (consistent orientation),
+/// -1 when they run the same way (one hex mirrored), 0 when the quads share
+/// their vertices but not as a cycle (twisted).
+int relative_orientation(const Key& a, const Key& b) {
+  int j = 0;
+  while (b[j] != a[0]) ++j;
+  if (b[(j + 1) % 4] == a[3] && b[(j + 2) % 4] == a[2]) return +1;
+  if (b[(j + 1) % 4] == a[1] && b[(j + 2) % 4] == a[2]) return -1;
+  return 0;
+}
+
+struct Union_find {
+  std::vector<std::uint32_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) {
+    std::iota(parent.begin(), parent.end(), 0u);
+  }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+int position_in_hex(const Hex_vertices& h, std::uint32_t v) {
+  for (int i = 0; i < 8; ++i)
+    if (h[i] == v) return i;
+  return -1;
+}
+
+}  // namespace
+
+Face_matching match_faces(const Hex_mesh& mesh) {
+  const std::size_t nv = mesh.points.size(), nh = mesh.hexes.size();
+  if (nh == 0) throw Build_error("the mesh has no hexahedra");
+  if (nh > (no_face - 1) / 6) throw Build_error("too many hexahedra for 32-bit ids");
+  for (std::size_t h = 0; h < nh; ++h) {
+    const auto& hv = mesh.hexes[h];
+    for (int i = 0; i < 8; ++i) {
+      if (hv[i] >= nv)
+        throw Build_error("hex " + std::to_string(h) + ": vertex id " + std::to_string(hv[i]) +
+                          " out of range (" + std::to_string(nv) + " vertices)");
+      for (int j = 0; j < i; ++j)
+        if (hv[i] == hv[j])
+          throw Build_error("hex " + std::to_string(h) + " repeats vertex " +
+                            std::to_string(hv[i]));
+    }
+  }
+  // Bucket the quads by their smallest vertex (CSR), then match inside buckets.
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  for (std::uint32_t fs = 0; fs < 6 * nh; ++fs) ++start[sorted_key(face_vertices(mesh, fs))[0] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::uint32_t> bucket(6 * nh), fill(start.begin(), start.end() - 1);
+  for (std::uint32_t fs = 0; fs < 6 * nh; ++fs)
+    bucket[fill[sorted_key(face_vertices(mesh, fs))[0]]++] = fs;
+  fill.clear();
+  fill.shrink_to_fit();
+
+  Face_matching m;
+  m.opposite.assign(6 * nh, no_face);
+  std::vector<std::pair<Key, std::uint32_t>> local;
+  for (std::size_t v = 0; v < nv; ++v) {
+    local.clear();
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+      local.emplace_back(sorted_key(face_vertices(mesh, bucket[i])), bucket[i]);
+    std::sort(local.begin(), local.end());
+    for (std::size_t i = 0; i < local.size();) {
+      std::size_t j = i + 1;
+      while (j < local.size() && local[j].first == local[i].first) ++j;
+      if (j - i >= 3) {
+        std::vector<std::uint32_t> hexes;
+        for (std::size_t k = i; k < j; ++k) hexes.push_back(local[k].second / 6);
+        throw Build_error(face_name(local[i].first) + " is shared by " +
+                          std::to_string(j - i) + " hexes: " + id_list(hexes));
+      }
+      if (j - i == 2) {
+        const std::uint32_t a = local[i].second, b = local[i + 1].second;
+        if (a / 6 == b / 6)
+          throw Build_error("hex " + std::to_string(a / 6) + " is glued to itself along " +
+                            face_name(local[i].first));
+        if (relative_orientation(face_vertices(mesh, a), face_vertices(mesh, b)) == 0)
+          throw Build_error("hexes " + std::to_string(a / 6) + " and " + std::to_string(b / 6) +
+                            " list " + face_name(local[i].first) +
+                            " in incompatible vertex orders (twisted quad)");
+        m.opposite[a] = b;
+        m.opposite[b] = a;
+      }
+      i = j;
+    }
+  }
+  // Two hexes of a manifold mesh share at most one quad; sharing all six is a
+  // duplicated hex.
+  for (std::size_t h = 0; h < nh; ++h)
+    for (int f = 0; f < 6; ++f) {
+      const std::uint32_t o = m.opposite[6 * h + f];
+      if (o == no_face || o / 6 < h) continue;
+      int count = 0;
+      for (int g = 0; g < 6; ++g)
+        if (m.opposite[6 * h + g] != no_face && m.opposite[6 * h + g] / 6 == o / 6) ++count;
+      if (count >= 2)
+        throw Build_error("hexes " + std::to_string(h) + " and " + std::to_string(o / 6) +
+                          " share " + std::to_string(count) + " quads" +
+                          (count == 6 ? " (duplicate hexes)" : " (not a manifold hex mesh)"));
+    }
+  m.boundary_faces = static_cast<std::size_t>(
+      std::count(m.opposite.begin(), m.opposite.end(), no_face));
+  return m;
+}
+
+std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
+                                std::vector<std::string>& warnings) {
+  const std::size_t nh = mesh.hexes.size();
+  std::vector<std::int8_t> sign(nh, 0);
+  std::vector<std::uint32_t> component, queue;
+  std::size_t flipped = 0;
+  for (std::uint32_t seed = 0; seed < nh; ++seed) {
+    if (sign[seed] != 0) continue;
+    // Relative orientation by flooding across glued quads.
+    component.clear();
+    queue.assign(1, seed);
+    sign[seed] = 1;
+    while (!queue.empty()) {
+      const std::uint32_t h = queue.back();
+      queue.pop_back();
+      component.push_back(h);
+      for (int f = 0; f < 6; ++f) {
+        const std::uint32_t o = m.opposite[6 * h + f];
+        if (o == no_face) continue;
+        const int rel = relative_orientation(face_vertices(mesh, 6 * h + f), face_vertices(mesh, o));
+        const std::int8_t want = static_cast<std::int8_t>(sign[h] * rel);
+        if (sign[o / 6] == 0) {
+          sign[o / 6] = want;
+          queue.push_back(o / 6);
+        } else if (sign[o / 6] != want) {
+          throw Build_error("hex orientations cannot be made consistent around hexes " +
+                            std::to_string(h) + " and " + std::to_string(o / 6) +
+                            " (non-orientable hex connectivity)");
+        }
+      }
+    }
+    // Volume enclosed by the component's boundary, quads oriented as the seed:
+    // positive when the seed's vertex order is the geometric one.  This does
+    // not depend on interior tangling.
+    double volume = 0;
+    for (const std::uint32_t h : component)
+      for (int f = 0; f < 6; ++f) {
+        if (m.opposite[6 * h + f] != no_face) continue;
+        const auto k = face_vertices(mesh, 6 * h + f);
+        const auto& a = mesh.points[k[0]];
+        for (int t = 1; t < 3; ++t) {
+          const auto& b = mesh.points[k[t]];
+          const auto& c = mesh.points[k[t + 1]];
+          volume += sign[h] * (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                               a[2] * (b[0] * c[1] - b[1] * c[0]));
+        }
+      }
+    const std::int8_t mirrored_sign = volume >= 0 ? -1 : 1;
+    std::vector<std::uint32_t> mirrored_hexes;
+    for (const std::uint32_t h : component)
+      if (sign[h] == mirrored_sign) mirrored_hexes.push_back(h);
+    if (mirrored_hexes.empty()) continue;
+    if (mirrored_hexes.size() < component.size()) {
+      std::sort(mirrored_hexes.begin(), mirrored_hexes.end());
+      throw Build_error(std::to_string(mirrored_hexes.size()) + " of " +
+                        std::to_string(component.size()) +
+                        " hexes of a connected part have a vertex order mirrored against their "
+                        "neighbours: " + id_list(mirrored_hexes));
+    }
+    for (const std::uint32_t h : component) mesh.hexes[h] = mirrored(mesh.hexes[h]);
+    flipped += component.size();
+    warnings.push_back("all " + std::to_string(component.size()) +
+                       " hexes of the connected part of hex " + std::to_string(seed) +
+                       " had a mirrored vertex order; re-oriented");
+  }
+  return flipped;
+}
+
+void check_manifold(const Hex_mesh& mesh, const Face_matching& m) {
+  const std::size_t nh = mesh.hexes.size();
+  Union_find corners(8 * nh), edges(12 * nh);
+  for (std::uint32_t fs = 0; fs < 6 * nh; ++fs) {
+    const std::uint32_t o = m.opposite[fs];
+    if (o == no_face || o < fs) continue;
+    const auto& h1 = mesh.hexes[fs / 6];
+    const auto& h2 = mesh.hexes[o / 6];
+    const auto& q = hex_faces_outward[fs % 6];
+    for (int i = 0; i < 4; ++i) {
+      const int a1 = q[i], b1 = q[(i + 1) % 4];
+      const int a2 = position_in_hex(h2, h1[a1]), b2 = position_in_hex(h2, h1[b1]);
+      corners.unite(8 * (fs / 6) + a1, 8 * (o / 6) + a2);
+      edges.unite(12 * (fs / 6) + local_hex::edge_index(a1, b1),
+                  12 * (o / 6) + local_hex::edge_index(a2, b2));
+    }
+  }
+  // Each edge class is one edge of the map; two classes on one vertex pair
+  // are hexes meeting along an edge with no quad between them.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edge_classes;
+  for (std::uint32_t s = 0; s < 12 * nh; ++s) {
+    if (edges.find(s) != s) continue;
+    const auto& h = mesh.hexes[s / 12];
+    const auto& e = hex_edges[s % 12];
+    const std::uint64_t a = std::min(h[e[0]], h[e[1]]), b = std::max(h[e[0]], h[e[1]]);
+    edge_classes.emplace_back(a << 32 | b, s / 12);
+  }
+  std::sort(edge_classes.begin(), edge_classes.end());
+  for (std::size_t i = 1; i < edge_classes.size(); ++i)
+    if (edge_classes[i].first == edge_classes[i - 1].first)
+      throw Build_error("non-manifold edge (" + std::to_string(edge_classes[i].first >> 32) + " " +
+                        std::to_string(edge_classes[i].first & 0xffffffffu) +
+                        "): hexes " + std::to_string(edge_classes[i - 1].second) + " and " +
+                        std::to_string(edge_classes[i].second) +
+                        " meet along it with no quad between them");
+  std::vector<std::uint32_t> first_class(mesh.points.size(), no_face);
+  for (std::uint32_t c = 0; c < 8 * nh; ++c) {
+    if (corners.find(c) != c) continue;
+    const std::uint32_t v = mesh.hexes[c / 8][c % 8];
+    if (first_class[v] != no_face)
+      throw Build_error("non-manifold vertex " + std::to_string(v) + ": hexes " +
+                        std::to_string(first_class[v] / 8) + " and " + std::to_string(c / 8) +
+                        " meet only at this vertex");
+    first_class[v] = c;
+  }
+}
+
+}  // namespace hexcmap::detail

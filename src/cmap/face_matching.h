@@ -1,0 +1,40 @@
+// Private: matching the quads of a hex soup, and the combinatorial input
+// checks made on it before any dart exists.  No CGAL here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hexcmap/io/hex_mesh.h"
+
+namespace hexcmap::detail {
+
+inline constexpr std::uint32_t no_face = 0xffffffffu;
+
+/// opposite[6 h + f] = 6 h' + f' for the quad f of hex h glued to quad f' of
+/// hex h', or no_face on the boundary.
+struct Face_matching {
+  std::vector<std::uint32_t> opposite;
+  std::size_t boundary_faces = 0;
+};
+
+/// Checks ids and repeated vertices, matches quads by vertex set, rejects
+/// quads of 3+ hexes, self-glued and duplicate hexes, twisted quads.
+/// \throws Build_error
+Face_matching match_faces(const Hex_mesh& mesh);
+
+/// Makes hex orientations consistent: a component whose order is mirrored
+/// everywhere is flipped in `mesh` (returns how many hexes were flipped and
+/// appends a warning); a component mixing both orders is a Build_error that
+/// lists the hexes mirrored against the geometry of their component.
+/// \pre m = match_faces(mesh)
+std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
+                                std::vector<std::string>& warnings);
+
+/// Rejects non-manifold edges and vertices: every vertex's hex corners, and
+/// every edge's hex edges, must be connected across glued quads.
+/// \pre m = match_faces(mesh) and the orientation is consistent
+void check_manifold(const Hex_mesh& mesh, const Face_matching& m);
+
+}  // namespace hexcmap::detail

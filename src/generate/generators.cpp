@@ -1,0 +1,270 @@
+#include "hexcmap/generate/generators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <functional>
+#include <numeric>
+#include <stdexcept>
+
+namespace hexcmap::generate {
+namespace {
+
+using Face_key = std::array<std::uint32_t, 4>;
+
+Face_key sorted(Face_key k) {
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+Face_key face_of(const Hex_vertices& h, int f) {
+  const auto& o = hex_faces_outward[f];
+  return {h[o[0]], h[o[1]], h[o[2]], h[o[3]]};
+}
+
+Point3 centroid(const Hex_mesh& mesh, const Hex_vertices& h) {
+  Point3 c{0, 0, 0};
+  for (const auto v : h)
+    for (int k = 0; k < 3; ++k) c[k] += mesh.points[v][k] / 8;
+  return c;
+}
+
+std::uint32_t find(std::vector<std::uint32_t>& p, std::uint32_t x) {
+  while (p[x] != x) x = p[x] = p[p[x]];
+  return x;
+}
+
+}  // namespace
+
+Hex_mesh grid(int nx, int ny, int nz) {
+  if (nx < 1 || ny < 1 || nz < 1) throw std::invalid_argument("grid: sizes must be >= 1");
+  Hex_mesh m;
+  auto id = [&](int i, int j, int k) {
+    return static_cast<std::uint32_t>((k * (ny + 1) + j) * (nx + 1) + i);
+  };
+  m.points.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1));
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) m.points.push_back({double(i), double(j), double(k)});
+  m.hexes.reserve(static_cast<std::size_t>(nx) * ny * nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+                           id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+                           id(i, j + 1, k + 1)});
+  return m;
+}
+
+Hex_mesh singular_column(int n, int s, int layers) {
+  if (n < 3 || s < 1 || layers < 1)
+    throw std::invalid_argument("singular_column: needs n >= 3, s >= 1, layers >= 1");
+  const double pi = std::acos(-1.0);
+  // Per level: the axis point, n spokes of s points (toward the edge
+  // midpoints a_i), n sector interiors of s x s points.
+  const std::uint32_t per_level = 1 + n * s + n * s * s;
+  auto spoke = [&](int i, int t) { return 1 + ((i % n + n) % n) * s + (t - 1); };
+  auto interior = [&](int i, int u, int v) { return 1 + n * s + i * s * s + (u - 1) * s + (v - 1); };
+  auto local = [&](int i, int u, int v) -> std::uint32_t {
+    if (u == 0 && v == 0) return 0;
+    if (v == 0) return spoke(i, u);
+    if (u == 0) return spoke(i + 1, v);
+    return interior(i, u, v);
+  };
+  Hex_mesh m;
+  m.points.resize(static_cast<std::size_t>(per_level) * (layers + 1));
+  for (int k = 0; k <= layers; ++k)
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * pi * i / n, h = pi / n, r = std::cos(h);
+      const Point3 c{0, 0, 0}, a0{r * std::cos(t - h), r * std::sin(t - h), 0},
+          q{std::cos(t), std::sin(t), 0}, a1{r * std::cos(t + h), r * std::sin(t + h), 0};
+      for (int u = 0; u <= s; ++u)
+        for (int v = 0; v <= s; ++v) {
+          const double x = double(u) / s, y = double(v) / s;
+          Point3 p;
+          for (int d = 0; d < 2; ++d)
+            p[d] = (1 - x) * (1 - y) * c[d] + x * (1 - y) * a0[d] + x * y * q[d] + (1 - x) * y * a1[d];
+          p[2] = double(k) / s;
+          m.points[k * per_level + local(i, u, v)] = p;
+        }
+    }
+  for (int k = 0; k < layers; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int u = 0; u < s; ++u)
+        for (int v = 0; v < s; ++v) {
+          const std::uint32_t b = k * per_level, t = (k + 1) * per_level;
+          const std::uint32_t q0 = local(i, u, v), q1 = local(i, u + 1, v),
+                              q2 = local(i, u + 1, v + 1), q3 = local(i, u, v + 1);
+          m.hexes.push_back({b + q0, b + q1, b + q2, b + q3, t + q0, t + q1, t + q2, t + q3});
+        }
+  return m;
+}
+
+Hex_mesh singular_torus(int n, int s, int segments) {
+  if (segments < 3) throw std::invalid_argument("singular_torus: needs segments >= 3");
+  Hex_mesh column = singular_column(n, s, segments);
+  const std::uint32_t per_level = static_cast<std::uint32_t>(column.points.size() / (segments + 1));
+  const double pi = std::acos(-1.0);
+  Hex_mesh m;
+  m.points.resize(static_cast<std::size_t>(per_level) * segments);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    const Point3& p = column.points[v];
+    const double angle = 2 * pi * static_cast<double>(v / per_level) / segments;
+    m.points[v] = {(3 + p[0]) * std::cos(angle), (3 + p[0]) * std::sin(angle), p[1]};
+  }
+  // Sweeping x along +angle turns the column's +z into the circle's
+  // direction; the swept frame (x, z, y) is mirrored, so flip each hex.
+  for (auto h : column.hexes) {
+    for (auto& v : h) v %= per_level * segments;
+    m.hexes.push_back(mirrored(h));
+  }
+  return m;
+}
+
+bool pillow_box(Hex_mesh& mesh, const Point3& lo, const Point3& hi, double shrink) {
+  const std::size_t nh = mesh.hexes.size();
+  std::vector<char> in(nh, 0);
+  std::size_t count = 0;
+  for (std::size_t h = 0; h < nh; ++h) {
+    const Point3 c = centroid(mesh, mesh.hexes[h]);
+    in[h] = c[0] >= lo[0] && c[0] <= hi[0] && c[1] >= lo[1] && c[1] <= hi[1] && c[2] >= lo[2] &&
+            c[2] <= hi[2];
+    count += in[h];
+  }
+  if (count == 0 || count == nh) return false;
+  // Interface quads, seen from their region hex (outward = away from region).
+  std::map<Face_key, std::vector<std::pair<std::uint32_t, int>>> faces;
+  for (std::uint32_t h = 0; h < nh; ++h)
+    for (int f = 0; f < 6; ++f) faces[sorted(face_of(mesh.hexes[h], f))].push_back({h, f});
+  std::vector<Face_key> interface;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> boundary_edge;
+  for (const auto& [key, users] : faces) {
+    if (users.size() == 1) {
+      const Face_key q = face_of(mesh.hexes[users[0].first], users[0].second);
+      for (int i = 0; i < 4; ++i)
+        boundary_edge[{std::min(q[i], q[(i + 1) % 4]), std::max(q[i], q[(i + 1) % 4])}] = 1;
+    }
+    if (users.size() != 2 || in[users[0].first] == in[users[1].first]) continue;
+    const auto& r = in[users[0].first] ? users[0] : users[1];
+    interface.push_back(face_of(mesh.hexes[r.first], r.second));
+  }
+  // The interface must be a manifold surface, ending only on the boundary:
+  // each of its edges in 2 interface quads (1 on the mesh boundary), and the
+  // interface quads at each vertex connected through interface edges.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edge_faces;
+  for (std::uint32_t f = 0; f < interface.size(); ++f)
+    for (int i = 0; i < 4; ++i) {
+      const auto a = interface[f][i], b = interface[f][(i + 1) % 4];
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  std::vector<std::uint32_t> parent(interface.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const auto& [e, fs] : edge_faces) {
+    const std::size_t want = boundary_edge.count(e) ? 1 : 2;
+    if (fs.size() != want) return false;
+    if (fs.size() == 2) parent[find(parent, fs[0])] = find(parent, fs[1]);
+  }
+  // Connectivity per vertex: faces at v joined through edges at v.
+  std::map<std::uint32_t, std::vector<std::uint32_t>> vertex_faces;
+  for (std::uint32_t f = 0; f < interface.size(); ++f)
+    for (const auto v : interface[f]) vertex_faces[v].push_back(f);
+  for (const auto& [v, fs] : vertex_faces) {
+    std::map<std::uint32_t, std::uint32_t> local;
+    for (const auto f : fs) local[f] = f;
+    std::function<std::uint32_t(std::uint32_t)> root = [&](std::uint32_t x) {
+      return local[x] == x ? x : local[x] = root(local[x]);
+    };
+    for (const auto& [e, efs] : edge_faces)
+      if ((e.first == v || e.second == v) && efs.size() == 2) local[root(efs[0])] = root(efs[1]);
+    std::size_t roots = 0;
+    for (const auto& [f, p] : local) roots += root(f) == f;
+    if (roots != 1) return false;
+  }
+  // Duplicate interface vertices for the region side.
+  std::map<std::uint32_t, std::uint32_t> twin;
+  std::map<std::uint32_t, std::pair<Point3, int>> pull;
+  for (std::uint32_t h = 0; h < nh; ++h) {
+    if (!in[h]) continue;
+    const Point3 c = centroid(mesh, mesh.hexes[h]);
+    for (const auto v : mesh.hexes[h])
+      if (vertex_faces.count(v)) {
+        auto& [sum, k] = pull[v];
+        for (int d = 0; d < 3; ++d) sum[d] += c[d];
+        ++k;
+      }
+  }
+  for (const auto& [v, sk] : pull) {
+    const Point3 p = mesh.points[v];
+    Point3 q;
+    for (int d = 0; d < 3; ++d) q[d] = p[d] + shrink * (sk.first[d] / sk.second - p[d]);
+    twin[v] = static_cast<std::uint32_t>(mesh.points.size());
+    mesh.points.push_back(q);
+  }
+  for (std::uint32_t h = 0; h < nh; ++h)
+    if (in[h])
+      for (auto& v : mesh.hexes[h])
+        if (auto t = twin.find(v); t != twin.end()) v = t->second;
+  for (const auto& q : interface)
+    mesh.hexes.push_back({twin[q[0]], twin[q[1]], twin[q[2]], twin[q[3]], q[0], q[1], q[2], q[3]});
+  return true;
+}
+
+void rigid_transform(Hex_mesh& mesh, const std::array<std::array<double, 3>, 3>& r,
+                     const Point3& t) {
+  for (auto& p : mesh.points) {
+    const Point3 q = p;
+    for (int i = 0; i < 3; ++i) p[i] = r[i][0] * q[0] + r[i][1] * q[1] + r[i][2] * q[2] + t[i];
+  }
+}
+
+void random_rigid_transform(Hex_mesh& mesh, std::mt19937_64& rng) {
+  // Uniform rotation from a random unit quaternion.
+  std::normal_distribution<double> normal;
+  double w = normal(rng), x = normal(rng), y = normal(rng), z = normal(rng);
+  const double l = std::sqrt(w * w + x * x + y * y + z * z);
+  w /= l, x /= l, y /= l, z /= l;
+  const std::array<std::array<double, 3>, 3> r = {{
+      {1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+      {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+      {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)},
+  }};
+  std::uniform_real_distribution<double> shift(-10, 10);
+  rigid_transform(mesh, r, {shift(rng), shift(rng), shift(rng)});
+}
+
+void random_relabeling(Hex_mesh& mesh, std::mt19937_64& rng) {
+  std::vector<std::uint32_t> perm(mesh.points.size());
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<Point3> points(mesh.points.size());
+  for (std::size_t v = 0; v < perm.size(); ++v) points[perm[v]] = mesh.points[v];
+  mesh.points = std::move(points);
+  for (auto& h : mesh.hexes)
+    for (auto& v : h) v = perm[v];
+  std::shuffle(mesh.hexes.begin(), mesh.hexes.end(), rng);
+}
+
+void random_hex_frames(Hex_mesh& mesh, std::mt19937_64& rng) {
+  // The 24 rotations of the cube as corner permutations, generated by the
+  // quarter turns about z (0123 4567 -> 1230 5674) and about x.
+  static const std::vector<std::array<int, 8>> rotations = [] {
+    const std::array<int, 8> about_z = {1, 2, 3, 0, 5, 6, 7, 4};
+    const std::array<int, 8> about_x = {3, 2, 6, 7, 0, 1, 5, 4};
+    std::vector<std::array<int, 8>> all = {{0, 1, 2, 3, 4, 5, 6, 7}};
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (const auto& g : {about_z, about_x}) {
+        std::array<int, 8> c;
+        for (int k = 0; k < 8; ++k) c[k] = all[i][g[k]];
+        if (std::find(all.begin(), all.end(), c) == all.end()) all.push_back(c);
+      }
+    return all;
+  }();
+  std::uniform_int_distribution<std::size_t> pick(0, rotations.size() - 1);
+  for (auto& h : mesh.hexes) {
+    const auto& r = rotations[pick(rng)];
+    const Hex_vertices old = h;
+    for (int k = 0; k < 8; ++k) h[k] = old[r[k]];
+  }
+}
+
+}  // namespace hexcmap::generate

@@ -1,0 +1,49 @@
+// Private to the io module: what the writers share -- number formatting into
+// an Atomic_file and the check of a writer's preconditions.
+#pragma once
+
+#include <charconv>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexcmap/io/atomic_file.h"
+#include "hexcmap/io/hex_mesh.h"
+
+namespace hexcmap::io::detail {
+
+/// Formats text and numbers into chunks handed to an Atomic_file.  Doubles are
+/// written in std::to_chars' shortest form, which reads back to the same bits.
+class Number_writer {
+ public:
+  explicit Number_writer(Atomic_file& file) : file_(file) { buffer_.reserve(chunk + 64); }
+  void text(std::string_view s) {
+    buffer_.append(s);
+    if (buffer_.size() >= chunk) flush();
+  }
+  void integer(std::uint64_t v) {
+    char b[24];
+    buffer_.append(b, std::to_chars(b, b + sizeof b, v).ptr);
+  }
+  void real(double v) {
+    char b[32];
+    buffer_.append(b, std::to_chars(b, b + sizeof b, v).ptr);
+  }
+  void flush() {
+    file_.write(buffer_);
+    buffer_.clear();
+  }
+
+ private:
+  static constexpr std::size_t chunk = std::size_t{1} << 16;
+  Atomic_file& file_;
+  std::string buffer_;
+};
+
+/// Throws std::invalid_argument naming `path` unless every point is finite and
+/// every hex and polyline id is < mesh.points.size() and no polyline is empty.
+void check_writable(const std::string& path, const Hex_mesh& mesh,
+                    const std::vector<Polyline>& lines);
+
+}  // namespace hexcmap::io::detail

@@ -1,0 +1,200 @@
+// hexcmap -- command-line tool.  Subcommands: info, convert, generate.
+// Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
+// mesh, invalid map); 2 usage error.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "hexcmap/cmap/build_error.h"
+#include "hexcmap/generate/generators.h"
+#include "hexcmap/io/io.h"
+#include "hexcmap/report/mesh_info.h"
+
+namespace {
+
+using namespace hexcmap;
+using Json = nlohmann::ordered_json;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fixed(double v, int digits = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+struct Loaded {
+  Hex_mesh mesh;
+  io::Read_report read;
+  double seconds = 0;
+};
+
+Loaded load(const std::string& path) {
+  Loaded l;
+  const auto t0 = std::chrono::steady_clock::now();
+  l.mesh = io::read_mesh(path, &l.read);
+  l.seconds = seconds_since(t0);
+  return l;
+}
+
+Json info_json(const std::string& path, const Loaded& l, const Mesh_info& m) {
+  Json j;
+  j["file"] = path;
+  j["format"] = l.read.format;
+  j["vertices"] = m.vertices;
+  j["hexes"] = m.hexes;
+  j["edges"] = m.edges;
+  j["faces"] = m.faces;
+  j["boundary_faces"] = m.boundary_faces;
+  j["euler"] = m.euler;
+  j["valid"] = m.valid;
+  j["validity"] = m.validity;
+  j["valence_histogram"] = m.valence_histogram;
+  j["irregular_edges"] = m.irregular_edges;
+  j["singular_curves"] = m.open_curves + m.closed_curves;
+  j["open_curves"] = m.open_curves;
+  j["closed_curves"] = m.closed_curves;
+  j["singular_curves_by_type"] = m.curves_by_type;
+  j["singular_nodes"] = m.singular_nodes;
+  j["scaled_jacobian"] = {{"min", m.quality.min}, {"mean", m.quality.mean}};
+  j["scaled_jacobian_corners"] = {{"min", m.quality.min_corners}, {"mean", m.quality.mean_corners}};
+  j["inverted"] = m.quality.inverted;
+  j["degenerate"] = m.quality.degenerate;
+  j["unused_vertices_dropped"] = l.read.unused_vertices_dropped;
+  j["skipped_cells"] = l.read.skipped_cells;
+  j["relabelled_hexes"] = l.read.relabelled_hexes;
+  Json warnings = Json::array();
+  for (const auto& w : l.read.warnings) warnings.push_back(w);
+  for (const auto& w : m.warnings) warnings.push_back(w);
+  j["warnings"] = warnings;
+  Json times;
+  times["read"] = l.seconds;
+  for (const auto& t : m.times) times[t.stage] = t.seconds;
+  j["seconds"] = times;
+  return j;
+}
+
+void print_info(std::ostream& o, const std::string& path, const Loaded& l, const Mesh_info& m) {
+  o << path << " (" << l.read.format << ")\n";
+  for (const auto& w : l.read.warnings) o << "  warning: " << w << "\n";
+  for (const auto& w : m.warnings) o << "  warning: " << w << "\n";
+  o << "  vertices " << m.vertices << ", hexes " << m.hexes << ", edges " << m.edges << ", faces "
+    << m.faces << " (" << m.boundary_faces << " on the boundary)\n";
+  o << "  Euler characteristic " << m.euler << "\n";
+  o << "  map: " << m.validity << "\n";
+  o << "  irregular edges " << m.irregular_edges << ":";
+  for (const auto& [k, n] : m.valence_histogram) o << " " << k << " " << n;
+  o << "\n  singular curves " << m.open_curves + m.closed_curves << " (" << m.open_curves
+    << " open, " << m.closed_curves << " closed):";
+  for (const auto& [k, n] : m.curves_by_type) o << " " << k << " " << n << ";";
+  o << "\n  singular nodes " << m.singular_nodes << "\n";
+  o << "  scaled Jacobian min " << fixed(m.quality.min) << " mean " << fixed(m.quality.mean)
+    << " (8 corners: min " << fixed(m.quality.min_corners) << " mean "
+    << fixed(m.quality.mean_corners) << ")\n";
+  o << "  inverted hexes " << m.quality.inverted << " (degenerate " << m.quality.degenerate << ")\n";
+  o << "  time: read " << fixed(l.seconds, 3) << " s";
+  for (const auto& t : m.times) o << ", " << t.stage << " " << fixed(t.seconds, 3) << " s";
+  o << "\n";
+}
+
+/// Hexes with their scaled Jacobian, and singular curves as poly-lines with
+/// their valence and kind, for ParaView.
+void write_info_vtk(const std::string& out, const Hex_mesh& mesh, const Mesh_info& m) {
+  std::vector<Polyline> lines;
+  io::Cell_array sj{"scaled_jacobian", m.scaled_jacobian, {}};
+  io::Cell_array valence{"valence", std::vector<double>(mesh.hexes.size(), 0), {}};
+  io::Cell_array boundary{"boundary_curve", std::vector<double>(mesh.hexes.size(), 0), {}};
+  for (const auto& c : m.curves) {
+    lines.push_back(c.line);
+    sj.line_values.push_back(0);
+    valence.line_values.push_back(c.valence);
+    boundary.line_values.push_back(c.boundary ? 1 : 0);
+  }
+  io::write_vtk(out, mesh, {sj, valence, boundary}, lines);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexcmap: hex-mesh structure toolkit (Gao, Deng, Chen 2015)"};
+  app.require_subcommand(1);
+  bool json = false, progress = false;
+  std::string in, out;
+
+  auto* info = app.add_subcommand("info", "singularity structure, topology and quality of a hex mesh");
+  info->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
+  info->add_flag("--json", json, "print JSON instead of text");
+  info->add_option("-o,--output", out, "also write a VTK file: hexes with scaled_jacobian, "
+                                       "singular curves as lines with valence");
+  info->add_flag("--progress", progress, "print each stage on stderr as it starts");
+
+  auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
+  convert->add_option("IN", in, "input mesh")->required();
+  convert->add_option("OUT", out, "output mesh (.mesh or .vtk)")->required();
+
+  std::string kind;
+  std::vector<int> sizes;
+  auto* gen = app.add_subcommand("generate", "write a generated mesh of known structure");
+  gen->add_option("KIND", kind, "grid NX NY NZ | column N S LAYERS")
+      ->required()
+      ->check(CLI::IsMember({"grid", "column"}));
+  gen->add_option("SIZES", sizes, "three sizes")->required()->expected(3);
+  gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*gen) {
+      const Hex_mesh m = kind == "grid" ? generate::grid(sizes[0], sizes[1], sizes[2])
+                                        : generate::singular_column(sizes[0], sizes[1], sizes[2]);
+      io::write_mesh(out, m);
+      std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size()
+                << " hexes\n";
+      return 0;
+    }
+    Loaded l = load(in);
+    if (*convert) {
+      // Check first: never write a mesh that hexcmap could not read back.
+      for (const auto& w : check_hex_mesh(l.mesh)) std::cerr << "hexcmap: warning: " << w << "\n";
+      io::write_mesh(out, l.mesh);
+      std::cout << "wrote " << out << ": " << l.mesh.points.size() << " vertices, "
+                << l.mesh.hexes.size() << " hexes\n";
+      return 0;
+    }
+    const bool show = progress || l.mesh.hexes.size() > 200000;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (show) std::cerr << "[hexcmap] read " << in << " in " << fixed(l.seconds, 2) << " s\n";
+    const Mesh_info m = analyze_mesh(l.mesh, [&](const std::string& stage) {
+      if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
+    });
+    if (!out.empty()) write_info_vtk(out, l.mesh, m);
+    if (json)
+      std::cout << info_json(in, l, m).dump(2) << "\n";
+    else
+      print_info(std::cout, in, l, m);
+    if (!m.valid) {
+      std::cerr << "hexcmap: " << in << ": invalid map: " << m.validity << "\n";
+      return 1;
+    }
+    return 0;
+  } catch (const io::Input_error& e) {
+    std::cerr << "hexcmap: " << e.what() << "\n";
+  } catch (const Build_error& e) {
+    std::cerr << "hexcmap: " << in << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "hexcmap: " << e.what() << "\n";
+  }
+  return 1;
+}

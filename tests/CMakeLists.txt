@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck CONFIG REQUIRED)
+include(GoogleTest)
+
+# Datasets (copyrighted, never committed): tests that need them read the
+# folder from HEXCMAP_DATASETS at run time and skip when it is unset.
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/write_test.cpp)
+  add_subdirectory(io)
+endif()
+
+# Unit tests of the map modules: one program (CGAL compiles once per TU).
+add_executable(test_cmap
+  cmap/test_build.cpp
+  cmap/test_validity.cpp
+  singularity/test_singularity.cpp
+  quality/test_scaled_jacobian.cpp
+  generate/test_generators.cpp)
+target_include_directories(test_cmap PRIVATE support)
+target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)
+
+# RapidCheck properties on generated meshes.
+add_executable(test_properties properties/test_hex_map_properties.cpp)
+target_include_directories(test_properties PRIVATE support)
+target_link_libraries(test_properties PRIVATE hexcmap::hexcmap rapidcheck rapidcheck_gtest
+                      GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_properties DISCOVERY_TIMEOUT 60)
+
+# The published meshes (skipped unless HEXCMAP_DATASETS is set).
+add_executable(test_datasets datasets/test_li2012.cpp)
+target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_datasets DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the command-line tool.
+add_executable(test_cli cli/test_cli.cpp)
+target_link_libraries(test_cli PRIVATE hexcmap_io hexcmap_generate nlohmann_json::nlohmann_json
+                      GTest::gtest_main hexcmap_warnings)
+target_compile_definitions(test_cli PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_cli>")
+add_dependencies(test_cli hexcmap_cli)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,158 @@
+// End-to-end tests of the hexcmap command-line tool: run the real binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "hexcmap/generate/generators.h"
+#include "hexcmap/io/io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Cli_run {
+  int status = -1;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hexcmap-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  Cli_run run(const std::string& args) const {
+    const std::string err = path("stderr.txt");
+    const std::string cmd = std::string(HEXCMAP_EXE) + " " + args + " 2>" + err;
+    Cli_run r;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream e(err);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, InfoJsonOnAGeneratedColumn) {
+  ASSERT_EQ(run("generate column 5 2 3 -o " + path("c.mesh")).status, 0);
+  const Cli_run r = run("info --json " + path("c.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["hexes"], 5 * 4 * 3);
+  EXPECT_EQ(j["vertices"], (1 + 5 * 2 + 5 * 4) * 4);
+  EXPECT_EQ(j["valence_histogram"]["I5"], 3);
+  EXPECT_EQ(j["valence_histogram"]["B1"], 5 * 3 + 4 * 5 * 2);
+  EXPECT_EQ(j["singular_curves"], 16);
+  EXPECT_EQ(j["singular_nodes"], 12);
+  EXPECT_EQ(j["euler"], 1);
+  EXPECT_EQ(j["inverted"], 0);
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_GT(j["scaled_jacobian"]["min"].get<double>(), 0.0);
+  EXPECT_LE(j["scaled_jacobian"]["mean"].get<double>(), 1.0);
+  for (const char* stage : {"read", "build", "validity", "singularity", "quality"})
+    EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
+}
+
+TEST_F(Cli, InfoTextAndParaViewOutput) {
+  ASSERT_EQ(run("generate grid 3 3 3 -o " + path("g.vtk")).status, 0);
+  const Cli_run r = run("info " + path("g.vtk") + " -o " + path("out.vtk"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Euler characteristic 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("B1 36"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("map: valid"), std::string::npos) << r.out;
+  std::ifstream f(path("out.vtk"));
+  std::stringstream s;
+  s << f.rdbuf();
+  const std::string vtk = s.str();
+  EXPECT_NE(vtk.find("SCALARS valence"), std::string::npos);
+  EXPECT_NE(vtk.find("SCALARS scaled_jacobian"), std::string::npos);
+  // 27 hexes + 12 curves.
+  EXPECT_NE(vtk.find("CELL_TYPES 39"), std::string::npos);
+}
+
+TEST_F(Cli, ConvertRoundTripKeepsArrays) {
+  ASSERT_EQ(run("generate column 3 1 2 -o " + path("a.mesh")).status, 0);
+  ASSERT_EQ(run("convert " + path("a.mesh") + " " + path("b.vtk")).status, 0);
+  ASSERT_EQ(run("convert " + path("b.vtk") + " " + path("c.mesh")).status, 0);
+  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("a.mesh"));
+  const hexcmap::Hex_mesh c = hexcmap::io::read_mesh(path("c.mesh"));
+  EXPECT_EQ(a.points, c.points);
+  EXPECT_EQ(a.hexes, c.hexes);
+}
+
+TEST_F(Cli, MissingFileIsAnInputError) {
+  const Cli_run r = run("info " + path("nope.mesh"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("nope.mesh"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, MirroredHexIsReportedWithItsId) {
+  hexcmap::Hex_mesh m = hexcmap::generate::grid(3, 3, 1);
+  m.hexes[4] = hexcmap::mirrored(m.hexes[4]);
+  hexcmap::io::write_medit(path("bad.mesh"), m);
+  const Cli_run r = run("info " + path("bad.mesh"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.mesh"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mirrored against their neighbours: 4"), std::string::npos) << r.err;
+  // convert refuses too and writes nothing.
+  EXPECT_EQ(run("convert " + path("bad.mesh") + " " + path("out.vtk")).status, 1);
+  EXPECT_FALSE(fs::exists(path("out.vtk")));
+}
+
+TEST_F(Cli, WhollyMirroredMeshIsReorientedWithAWarning) {
+  hexcmap::Hex_mesh m = hexcmap::generate::grid(2, 2, 2);
+  for (auto& h : m.hexes) h = hexcmap::mirrored(h);
+  hexcmap::io::write_medit(path("mirror.mesh"), m);
+  const Cli_run r = run("info --json " + path("mirror.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("re-oriented"), std::string::npos);
+  EXPECT_EQ(j["inverted"], 0);
+}
+
+TEST_F(Cli, TangledMeshIsNotAnErrorButReportsInvertedHexes) {
+  hexcmap::Hex_mesh m = hexcmap::generate::grid(2, 2, 2);
+  m.points[13] = {1, 1, 2.5};
+  hexcmap::io::write_medit(path("tangled.mesh"), m);
+  const Cli_run r = run("info --json " + path("tangled.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["inverted"].get<int>(), 0);
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("info").status, 2);
+  EXPECT_EQ(run("frobnicate x").status, 2);
+  EXPECT_EQ(run("generate cone 1 2 3 -o " + path("x.mesh")).status, 2);
+}
+
+TEST_F(Cli, UnwritableOutputLeavesNothing) {
+  ASSERT_EQ(run("generate grid 1 1 1 -o " + path("g.mesh")).status, 0);
+  const Cli_run r = run("convert " + path("g.mesh") + " " + path("no/such/dir/out.vtk"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("out.vtk"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("no")));
+}
+
+}  // namespace

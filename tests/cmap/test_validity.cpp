@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include "hexcmap/cmap/validity.h"
+#include "hexcmap/generate/generators.h"
+#include "test_support.h"
+
+namespace hexcmap {
+namespace {
+
+struct Built {
+  Hex_mesh mesh;
+  Hex_map map;
+  explicit Built(Hex_mesh m) : mesh(std::move(m)) { build_hex_map(mesh, map); }
+};
+
+TEST(Validity, GridAndColumnsAreValid) {
+  for (Hex_mesh m : {generate::grid(3, 3, 3), generate::singular_column(3, 1, 2),
+                     generate::singular_column(6, 2, 3)}) {
+    Built b(std::move(m));
+    EXPECT_VALID_HEX_MAP(b.map);
+  }
+}
+
+TEST(Validity, V1_CgalValidityCatchesABrokenInvolution) {
+  Built b(generate::grid(2, 2, 2));
+  // beta3 made one-sided: d -> e but e stays free.
+  Dart d = nullptr;
+  for (auto it = b.map.lcc.darts().begin(); it != b.map.lcc.darts().end(); ++it)
+    if (!b.map.lcc.is_free(it, 3)) { d = it; break; }
+  ASSERT_NE(d, nullptr);
+  const Dart e = b.map.lcc.beta(d, 3);
+  b.map.lcc.dart_link_beta<3>(d, b.map.lcc.beta(e, 1));  // d -> x but x does not point back
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::cgal_valid) << r.to_string();
+  b.map.lcc.dart_link_beta<3>(d, e);
+  EXPECT_VALID_HEX_MAP(b.map);
+}
+
+TEST(Validity, V2_TwoFreeDart) {
+  Built b(generate::grid(1, 1, 1));
+  Dart d = b.map.hex_darts[0];
+  Dart e = b.map.lcc.beta(d, 2);
+  b.map.lcc.unlink_beta<2>(d);
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::only_3_free) << r.to_string();
+  EXPECT_NE(r.to_string().find("2-free"), std::string::npos);
+  b.map.lcc.basic_link_beta_for_involution<2>(d, e);
+  EXPECT_VALID_HEX_MAP(b.map);
+}
+
+TEST(Validity, V3_TriangleFaces) {
+  Hex_map map;
+  map.lcc.make_tetrahedron(Map_point(0, 0, 0), Map_point(1, 0, 0), Map_point(0, 1, 0),
+                           Map_point(0, 0, 1));
+  const Validity_report r = check_validity(map);
+  EXPECT_EQ(r.failed, Validity_clause::quad_faces) << r.to_string();
+  EXPECT_NE(r.detail.find("length 3"), std::string::npos) << r.detail;
+}
+
+TEST(Validity, V4_QuadPillowIsNoHexahedron) {
+  // A volume of two quads glued along their 4 edges: all faces quads, closed.
+  Hex_map map;
+  Lcc& m = map.lcc;
+  std::array<Vertex_handle, 4> v;
+  for (int i = 0; i < 4; ++i) {
+    v[i] = m.create_vertex_attribute(Map_point(i & 1, i >> 1, 0));
+    m.info_of_attribute<0>(v[i]) = Vertex_data{static_cast<std::uint32_t>(i), 0};
+    map.vertices.push_back(v[i]);
+  }
+  std::array<Dart, 4> a, b;
+  const int cycle[4] = {0, 1, 3, 2};
+  for (int i = 0; i < 4; ++i) a[i] = m.create_dart(v[cycle[i]]);
+  for (int i = 0; i < 4; ++i) b[i] = m.create_dart(v[cycle[(4 - i) % 4]]);
+  for (int i = 0; i < 4; ++i) {
+    m.basic_link_beta_1(a[i], a[(i + 1) % 4]);
+    m.basic_link_beta_1(b[i], b[(i + 1) % 4]);
+  }
+  // a[i] runs c[i] -> c[i+1]; b[j] runs c[-j] -> c[-j-1]: a[i] ~ b[3-i].
+  for (int i = 0; i < 4; ++i) m.basic_link_beta_for_involution<2>(a[i], b[3 - i]);
+  map.hex_darts.push_back(a[0]);
+  const Validity_report r = check_validity(map);
+  EXPECT_EQ(r.failed, Validity_clause::hexahedral_volumes) << r.to_string();
+  EXPECT_EQ(r.element, "hex 0");
+}
+
+TEST(Validity, V6_HexIdDisagreesWithOrbit) {
+  Built b(generate::grid(2, 1, 1));
+  Dart d = b.map.lcc.beta(b.map.hex_darts[1], 2, 1);
+  b.map.lcc.info(d).hex = 0;
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::cached_data) << r.to_string();
+  EXPECT_EQ(r.element, "hex 1");
+  EXPECT_NE(r.detail.find("holds a dart with hex id 0"), std::string::npos) << r.detail;
+}
+
+TEST(Validity, V6_VertexTableDisagrees) {
+  Built b(generate::grid(1, 1, 1));
+  b.map.lcc.info_of_attribute<0>(b.map.vertices[5]).id = 4;
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::cached_data) << r.to_string();
+  EXPECT_EQ(r.element, "vertex 5");
+}
+
+TEST(Validity, V6_UnregisteredDarts) {
+  Built b(generate::grid(2, 1, 1));
+  b.map.hex_darts.pop_back();
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::cached_data) << r.to_string();
+  EXPECT_NE(r.detail.find("24 darts belong to no registered hex"), std::string::npos) << r.detail;
+}
+
+TEST(Validity, ReportText) {
+  EXPECT_EQ(Validity_report{}.to_string(), "valid");
+  const Validity_report r{Validity_clause::quad_faces, "hex 3 (dart slot 1)", "beta1 cycle of length 5"};
+  EXPECT_EQ(r.to_string(), "V3 quad faces: hex 3 (dart slot 1): beta1 cycle of length 5");
+}
+
+}  // namespace
+}  // namespace hexcmap

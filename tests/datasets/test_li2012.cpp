@@ -1,0 +1,81 @@
+// The 12 meshes of Li et al. 2012 (the inputs of the paper's Table 1): used
+// vertices, hexes, irregular-edge histogram, Euler characteristic and scaled
+// Jacobian to 4 decimals, as listed in ../shared/data/README.md.
+// Runs only when HEXCMAP_DATASETS names the folder holding
+// "2012 - All-Hex Meshing using Singularity-Restricted Field".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "hexcmap/io/io.h"
+#include "hexcmap/report/mesh_info.h"
+
+namespace hexcmap {
+namespace {
+
+struct Expected {
+  const char* file;
+  std::size_t vertices, hexes;
+  std::int64_t euler;
+  double sj_min, sj_mean;
+  std::map<std::string, std::size_t> histogram;
+};
+
+const Expected li2012[] = {
+    {"fandisk/fandisk.mesh", 614, 357, 1, 0.6089, 0.9363, {{"B1", 169}, {"B3", 38}, {"I3", 1}, {"I5", 12}}},
+    {"bone/bone.mesh", 4266, 3396, 1, 0.6199, 0.9302, {{"I3", 372}, {"I5", 24}}},
+    {"rod/rod.mesh", 6679, 5488, -1, 0.6580, 0.9467, {{"B1", 188}, {"B3", 20}, {"I3", 228}, {"I5", 36}}},
+    {"hanger/hanger.mesh", 6633, 4539, -1, 0.5988, 0.9637, {{"B1", 472}, {"B3", 148}, {"I3", 2}, {"I5", 2}}},
+    {"joint/joint.mesh", 21654, 17784, -1, 0.7288, 0.9839, {{"B1", 525}, {"B3", 57}, {"I5", 136}}},
+    {"sculpture/sculpture-A.mesh", 28215, 23936, -1, 0.6885, 0.9614, {{"B1", 576}, {"I3", 16}, {"I5", 48}}},
+    {"sculpture/sculpture-B.mesh", 8169, 6384, -1, 0.0554, 0.8918, {{"B1", 434}, {"B3", 18}, {"I3", 12}, {"I5", 36}}},
+    {"impeller/impeller.mesh", 15248, 11174, 0, 0.1846, 0.9238, {{"B1", 1124}, {"B3", 774}, {"I3", 8}, {"I5", 58}}},
+    {"rockerarm/rockerarm.mesh", 12751, 10600, 0, 0.2086, 0.8662, {{"B1", 28}, {"B3", 16}, {"I3", 651}, {"I5", 211}}},
+    {"fertility/fertility.mesh", 16531, 13584, -3, 0.3511, 0.9109, {{"B1", 122}, {"I3", 913}, {"I5", 227}}},
+    {"double torus/double torus.mesh", 4664, 3695, -1, 0.7174, 0.8912, {{"I3", 484}, {"I5", 28}}},
+    {"ellipsoid/ellipsoid-A.mesh", 2396, 2088, 1, 0.7522, 0.9501, {{"I3", 124}}},
+};
+
+class Li2012 : public ::testing::TestWithParam<Expected> {};
+
+std::string round4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4f", v);
+  return b;
+}
+
+TEST_P(Li2012, InfoMatchesPublishedNumbers) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const Expected& e = GetParam();
+  const auto path = std::filesystem::path(root) /
+                    "2012 - All-Hex Meshing using Singularity-Restricted Field" / e.file;
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  Hex_mesh mesh = io::read_mesh(path.string());
+  const Mesh_info info = analyze_mesh(mesh);
+  EXPECT_TRUE(info.valid) << info.validity;
+  EXPECT_EQ(info.vertices, e.vertices);
+  EXPECT_EQ(info.hexes, e.hexes);
+  EXPECT_EQ(info.euler, e.euler);
+  EXPECT_EQ(info.valence_histogram, e.histogram);
+  EXPECT_EQ(round4(info.quality.min), round4(e.sj_min));
+  EXPECT_EQ(round4(info.quality.mean), round4(e.sj_mean));
+  // The 8-corner form agrees on these files.
+  EXPECT_EQ(round4(info.quality.min_corners), round4(e.sj_min));
+  EXPECT_EQ(info.quality.inverted, 0u);
+  EXPECT_TRUE(info.warnings.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Table1, Li2012, ::testing::ValuesIn(li2012),
+                         [](const auto& info) {
+                           std::string n = std::filesystem::path(info.param.file).stem().string();
+                           for (auto& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace hexcmap

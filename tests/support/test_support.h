@@ -1,0 +1,41 @@
+// Helpers shared by the test programs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/validity.h"
+
+namespace hexcmap::test {
+
+/// EXPECT_VALID_HEX_MAP(map): names the failed clause and element.
+#define EXPECT_VALID_HEX_MAP(map)                                           \
+  do {                                                                      \
+    const ::hexcmap::Validity_report r_ = ::hexcmap::check_validity(map);   \
+    EXPECT_TRUE(r_.ok()) << r_.to_string();                                 \
+  } while (0)
+
+/// Builds `mesh` into `map`; the test fails (with the error) if it throws.
+inline ::testing::AssertionResult builds(Hex_mesh& mesh, Hex_map& map) {
+  try {
+    build_hex_map(mesh, map);
+    return ::testing::AssertionSuccess();
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "build_hex_map threw: " << e.what();
+  }
+}
+
+/// The Build_error message for `mesh`, or "" when it builds.
+inline std::string build_error(Hex_mesh mesh) {
+  Hex_map map;
+  try {
+    build_hex_map(mesh, map);
+  } catch (const Build_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace hexcmap::test
