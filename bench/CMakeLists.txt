@@ -1,1 +1,3 @@
-# benchmarks
+# Benchmarks: run from a Release build; figures go into the issue notes.
+add_executable(bench_foundation bench_foundation.cpp)
+target_link_libraries(bench_foundation PRIVATE hexcmap::hexcmap hexcmap_warnings)

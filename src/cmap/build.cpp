@@ -1,5 +1,8 @@
 #include "hexcmap/cmap/build.h"
 
+#include <exception>
+#include <thread>
+
 #include "face_matching.h"
 #include "local_hex.h"
 
@@ -53,7 +56,20 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
   detail::Face_matching matching = detail::match_faces(mesh);
   report.reoriented_hexes = detail::orient_consistently(mesh, matching, report.warnings);
   if (report.reoriented_hexes > 0) matching = detail::match_faces(mesh);
-  detail::check_manifold(mesh, matching);
+  // The manifold check reads only the arrays: run it on the second core
+  // while this one creates the darts (both are ~1/3 of the build).
+  std::exception_ptr manifold_error;
+  std::thread manifold([&] {
+    try {
+      detail::check_manifold(mesh, matching);
+    } catch (...) {
+      manifold_error = std::current_exception();
+    }
+  });
+  struct Join {
+    std::thread& t;
+    ~Join() { if (t.joinable()) t.join(); }
+  } join{manifold};
   report.boundary_faces = matching.boundary_faces;
   report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
 
@@ -97,6 +113,11 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
         }
       }
     }
+  }
+  manifold.join();
+  if (manifold_error) {
+    map.clear();
+    std::rethrow_exception(manifold_error);
   }
   return report;
 }

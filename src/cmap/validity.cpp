@@ -79,7 +79,7 @@ std::string Validity_report::to_string() const {
 
 Cell_counts count_cells(const Hex_map& map) { return star_counts(map).cells; }
 
-Validity_report check_validity(const Hex_map& map) {
+Validity_report check_validity(const Hex_map& map, Cell_counts* counts) {
   const Lcc& m = map.lcc;
   if (!m.is_valid()) return fail(Validity_clause::cgal_valid, "map", "Lcc::is_valid() is false");
   for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it) {
@@ -139,6 +139,7 @@ Validity_report check_validity(const Hex_map& map) {
                       ", a " + (stars.on_boundary[v] ? "disk" : "sphere") + " has " +
                       std::to_string(want));
   }
+  if (counts) *counts = stars.cells;
   return {};
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
 
 #include "finish_mesh.h"
 #include "hexcmap/io/atomic_file.h"

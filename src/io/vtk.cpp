@@ -5,7 +5,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -88,7 +87,7 @@ class Binary_source {
   [[noreturn]] void fail(const std::string& m) const {
     throw Input_error(sc_.name(), 0,
                       sc_.context() + m + " (binary data, byte offset " +
-                          std::to_string(last_ - base_) + ")");
+                          std::to_string((last_ ? last_ : p_) - base_) + ")");
   }
   /// Moves the scanner past the data read.
   void done() { sc_.seek(static_cast<std::size_t>(p_ - base_)); }

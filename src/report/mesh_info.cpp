@@ -42,10 +42,11 @@ Mesh_info analyze_mesh(Hex_mesh& mesh, const Stage_callback& on_stage) {
   Hex_map map;
   const Build_report build = clock.run("build", [&] { return build_hex_map(mesh, map); });
   info.warnings = build.warnings;
-  const Validity_report validity = clock.run("validity", [&] { return check_validity(map); });
+  Cell_counts cells;
+  const Validity_report validity = clock.run("validity", [&] { return check_validity(map, &cells); });
   info.valid = validity.ok();
   info.validity = validity.to_string();
-  const Cell_counts cells = clock.run("cells", [&] { return count_cells(map); });
+  if (!info.valid) cells = clock.run("cells", [&] { return count_cells(map); });
   info.vertices = cells.vertices;
   info.hexes = cells.hexes;
   info.edges = cells.edges;

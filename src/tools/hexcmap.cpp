@@ -1,8 +1,11 @@
 // hexcmap -- command-line tool.  Subcommands: info, convert, generate.
 // Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
 // mesh, invalid map); 2 usage error.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -120,9 +123,27 @@ void write_info_vtk(const std::string& out, const Hex_mesh& mesh, const Mesh_inf
   io::write_vtk(out, mesh, {sj, valence, boundary}, lines);
 }
 
+/// A hex map touches about 1.4 KB per hex of fresh memory; on this kind of
+/// machine the page faults cost more than building the darts (4.6 vs 1.2 us
+/// per hex for 1M hexes).  glibc backs its heap with transparent huge pages
+/// when the tunable glibc.malloc.hugetlb=1 is set, which it reads only at
+/// start-up: so the tool re-executes itself once with it set.  Set
+/// HEXCMAP_NO_HUGEPAGES=1 to opt out; if the re-exec fails, it runs as is.
+void request_transparent_huge_pages(char** argv) {
+  if (std::getenv("HEXCMAP_NO_HUGEPAGES") || std::getenv("HEXCMAP_REEXECUTED")) return;
+  std::string tunables = std::getenv("GLIBC_TUNABLES") ? std::getenv("GLIBC_TUNABLES") : "";
+  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  ::setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
+  ::setenv("HEXCMAP_REEXECUTED", "1", 1);
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("HEXCMAP_REEXECUTED");  // exec failed: carry on without
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  request_transparent_huge_pages(argv);
   CLI::App app{"hexcmap: hex-mesh structure toolkit (Gao, Deng, Chen 2015)"};
   app.require_subcommand(1);
   bool json = false, progress = false;

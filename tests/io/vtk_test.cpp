@@ -363,6 +363,13 @@ TEST(VtkError, CellRecordsDisagreeWithTheSize) {
                          {"CELLS entry 2 of 2: the first 1 cells already use all 9 values"}));
 }
 
+TEST(VtkError, BinaryCellRecordsDisagreeWithTheSize) {
+  // No record read yet when the mismatch shows: the message still has an offset.
+  const std::string t = replace_once(binary_vtk(binary_two_hexes()), "CELLS 2 18", "CELLS 0 5");
+  EXPECT_TRUE(fails_with(parsing(t), {"t.vtk: CELLS: the 0 cell records hold 0 values but the CELLS "
+                                      "header declares 5 (binary data, byte offset"}));
+}
+
 TEST(VtkError, CellTypesCountDiffers) {
   EXPECT_TRUE(fails_with(parsing(replace_once(two_hexes_vtk, "CELL_TYPES 2", "CELL_TYPES 3")),
                          {"t.vtk:21: CELL_TYPES: count 3 differs from the 2 cells of CELLS"}));

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "hexcmap/cmap/hex_map.h"
+#include "hexcmap/cmap/topology.h"
 
 namespace hexcmap {
 
@@ -48,7 +49,9 @@ struct Validity_report {
 };
 
 /// Checks clauses V1..V6 and reports the first that fails with its element.
-/// Cost: linear in the darts (about a second for 1M hexes).
-Validity_report check_validity(const Hex_map& map);
+/// When `counts` is given and the map is valid, it receives the cell counts
+/// that V5 computes anyway (the same as count_cells, without a second pass).
+/// Cost: linear in the darts (about 3 s for 1M hexes, most of it in V1).
+Validity_report check_validity(const Hex_map& map, Cell_counts* counts = nullptr);
 
 }  // namespace hexcmap
