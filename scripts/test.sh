@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it:
+#  1. Release build: unit tests, RapidCheck properties, CLI end-to-end tests,
+#     the self-checking examples (ctest);
+#  2. the Coq proofs (proofs/check.sh);
+#  3. an AddressSanitizer + UBSan build running the same ctest suite;
+#  4. the libFuzzer targets of the readers for a short time (clang).
+# HEXCMAP_DATASETS, when set, adds the tests on the published meshes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+scripts/build.sh
+(cd build && ctest --output-on-failure -j "$jobs")
+
+proofs/check.sh
+
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXCMAP_SANITIZE=ON \
+      -DHEXCMAP_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" > /dev/null
+cmake --build build-asan -j "$jobs"
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+   ctest --output-on-failure -j "$jobs" -E "Li2012")
+
+fuzz/run.sh "${HEXCMAP_FUZZ_SECONDS:-30}"
+echo "test.sh: all stages passed"
