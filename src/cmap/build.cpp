@@ -48,31 +48,9 @@ Dart dart_at_slot(Lcc& m, Dart frame, int s) {
   return d;
 }
 
-}  // namespace
-
-Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
-  map.clear();
-  Build_report report;
-  detail::Face_matching matching = detail::match_faces(mesh);
-  report.reoriented_hexes = detail::orient_consistently(mesh, matching, report.warnings);
-  if (report.reoriented_hexes > 0) matching = detail::match_faces(mesh);
-  // The manifold check reads only the arrays: run it on the second core
-  // while this one creates the darts (both are ~1/3 of the build).
-  std::exception_ptr manifold_error;
-  std::thread manifold([&] {
-    try {
-      detail::check_manifold(mesh, matching);
-    } catch (...) {
-      manifold_error = std::current_exception();
-    }
-  });
-  struct Join {
-    std::thread& t;
-    ~Join() { if (t.joinable()) t.join(); }
-  } join{manifold};
-  report.boundary_faces = matching.boundary_faces;
-  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
-
+/// Creates the darts of every hex and links beta1, beta2 and, across the
+/// matched quads, beta3.  \pre the matching is consistent and oriented.
+void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, Hex_map& map) {
   Lcc& m = map.lcc;
   map.vertices.reserve(mesh.points.size());
   for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
@@ -114,11 +92,56 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
       }
     }
   }
+}
+
+}  // namespace
+
+Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
+  map.clear();
+  Build_report report;
+  detail::Face_matching matching = detail::match_faces(mesh);
+  report.reoriented_hexes = detail::orient_consistently(mesh, matching, report.warnings);
+  if (report.reoriented_hexes > 0) matching = detail::match_faces(mesh);
+  // The manifold check reads only the arrays: run it on the second core
+  // while this one creates the darts (both are ~1/3 of the build).
+  std::exception_ptr manifold_error;
+  std::thread manifold([&] {
+    try {
+      detail::check_manifold(mesh, matching);
+    } catch (...) {
+      manifold_error = std::current_exception();
+    }
+  });
+  struct Join {
+    std::thread& t;
+    ~Join() { if (t.joinable()) t.join(); }
+  } join{manifold};
+  report.boundary_faces = matching.boundary_faces;
+  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
+
+  create_darts(mesh, matching, map);
   manifold.join();
   if (manifold_error) {
     map.clear();
     std::rethrow_exception(manifold_error);
   }
+  return report;
+}
+
+}  // namespace hexcmap
+
+namespace hexcmap {
+
+Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& opposite,
+                                 Hex_map& map) {
+  map.clear();
+  Build_report report;
+  detail::Face_matching matching{opposite, 0};
+  detail::check_given_matching(mesh, matching);
+  detail::check_manifold(mesh, matching);
+  report.boundary_faces = matching.boundary_faces;
+  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
+  create_darts(mesh, matching, map);
   return report;
 }
 

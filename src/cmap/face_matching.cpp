@@ -70,10 +70,8 @@ int position_in_hex(const Hex_vertices& h, std::uint32_t v) {
 
 }  // namespace
 
-Face_matching match_faces(const Hex_mesh& mesh) {
+void check_hex_ids(const Hex_mesh& mesh) {
   const std::size_t nv = mesh.points.size(), nh = mesh.hexes.size();
-  if (nh == 0) throw Build_error("the mesh has no hexahedra");
-  if (nh > (no_face - 1) / 6) throw Build_error("too many hexahedra for 32-bit ids");
   for (std::size_t h = 0; h < nh; ++h) {
     const auto& hv = mesh.hexes[h];
     for (int i = 0; i < 8; ++i) {
@@ -86,6 +84,13 @@ Face_matching match_faces(const Hex_mesh& mesh) {
                             std::to_string(hv[i]));
     }
   }
+}
+
+Face_matching match_faces(const Hex_mesh& mesh) {
+  const std::size_t nv = mesh.points.size(), nh = mesh.hexes.size();
+  if (nh == 0) throw Build_error("the mesh has no hexahedra");
+  if (nh > (no_face - 1) / 6) throw Build_error("too many hexahedra for 32-bit ids");
+  check_hex_ids(mesh);
   // Bucket the quads by their smallest vertex (CSR), then match inside buckets.
   std::vector<std::uint32_t> start(nv + 1, 0);
   for (std::uint32_t fs = 0; fs < 6 * nh; ++fs) ++start[sorted_key(face_vertices(mesh, fs))[0] + 1];
@@ -145,6 +150,26 @@ Face_matching match_faces(const Hex_mesh& mesh) {
   m.boundary_faces = static_cast<std::size_t>(
       std::count(m.opposite.begin(), m.opposite.end(), no_face));
   return m;
+}
+
+void check_given_matching(const Hex_mesh& mesh, Face_matching& m) {
+  check_hex_ids(mesh);
+  const std::size_t slots = 6 * mesh.hexes.size();
+  if (m.opposite.size() != slots) throw Build_error("gluing table has the wrong size");
+  for (std::uint32_t a = 0; a < slots; ++a) {
+    const std::uint32_t b = m.opposite[a];
+    if (b == no_face) continue;
+    if (b >= slots || m.opposite[b] != a)
+      throw Build_error("gluing of quad " + std::to_string(a % 6) + " of hex " +
+                        std::to_string(a / 6) + " is not symmetric");
+    if (a / 6 == b / 6)
+      throw Build_error("hex " + std::to_string(a / 6) + " is glued to itself");
+    if (sorted_key(face_vertices(mesh, a)) != sorted_key(face_vertices(mesh, b)) ||
+        relative_orientation(face_vertices(mesh, a), face_vertices(mesh, b)) != 1)
+      throw Build_error("hexes " + std::to_string(a / 6) + " and " + std::to_string(b / 6) +
+                        " are glued along quads that are not the same oriented quad");
+  }
+  m.boundary_faces = static_cast<std::size_t>(std::count(m.opposite.begin(), m.opposite.end(), no_face));
 }
 
 std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,

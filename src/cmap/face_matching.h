@@ -19,10 +19,19 @@ struct Face_matching {
   std::size_t boundary_faces = 0;
 };
 
+/// Every id in range, no hex repeating a vertex.  \throws Build_error
+void check_hex_ids(const Hex_mesh& mesh);
+
 /// Checks ids and repeated vertices, matches quads by vertex set, rejects
 /// quads of 3+ hexes, self-glued and duplicate hexes, twisted quads.
 /// \throws Build_error
 Face_matching match_faces(const Hex_mesh& mesh);
+
+/// Checks a matching given by the caller (e.g. blocks glued by patch): an
+/// involution on quad slots pairing quads of distinct hexes with the same
+/// vertices in opposite cyclic orders.  Fills boundary_faces.
+/// \throws Build_error naming the quads
+void check_given_matching(const Hex_mesh& mesh, Face_matching& m);
 
 /// Makes hex orientations consistent: a component whose order is mirrored
 /// everywhere is flipped in `mesh` (returns how many hexes were flipped and

@@ -40,4 +40,16 @@ struct Build_report {
 ///       frame dart of hex h (hex_corners gives mesh.hexes[h]).
 Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map);
 
+/// Builds `map` from hexes glued by the caller: opposite[6 h + f] is the
+/// quad slot 6 h' + f' glued to quad f of hex h, or 0xffffffff on the
+/// boundary (quad f as in hex_faces_outward).  For complexes whose cells
+/// share vertex sets in more than one way (blocks of a base-complex), where
+/// matching by vertices would be ambiguous.
+/// \pre hexes positively ordered (no re-orientation is made)
+/// \throws Build_error when the gluing is not symmetric, glues quads that
+///         are not the same oppositely oriented quad, or is non-manifold.
+/// \post as build_hex_map
+Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& opposite,
+                                 Hex_map& map);
+
 }  // namespace hexcmap
