@@ -1,44 +1,16 @@
 #include "hexcmap/report/mesh_info.h"
 
-#include <chrono>
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/singularity/singularity.h"
+#include "stage_clock.h"
 
 namespace hexcmap {
-namespace {
-
-class Stage_clock {
- public:
-  Stage_clock(Mesh_info& info, const Stage_callback& cb) : info_(info), cb_(cb) {}
-  template <class F>
-  auto run(const std::string& stage, F&& f) {
-    if (cb_) cb_(stage);
-    const auto t0 = std::chrono::steady_clock::now();
-    struct Record {
-      Mesh_info& info;
-      const std::string& stage;
-      std::chrono::steady_clock::time_point t0;
-      ~Record() {
-        info.times.push_back(
-            {stage, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
-      }
-    } record{info_, stage, t0};
-    return f();
-  }
-
- private:
-  Mesh_info& info_;
-  const Stage_callback& cb_;
-};
-
-}  // namespace
-
 Mesh_info analyze_mesh(Hex_mesh& mesh, const Stage_callback& on_stage) {
   Mesh_info info;
-  Stage_clock clock(info, on_stage);
+  Stage_clock clock(info.times, on_stage);
   Hex_map map;
   const Build_report build = clock.run("build", [&] { return build_hex_map(mesh, map); });
   info.warnings = build.warnings;

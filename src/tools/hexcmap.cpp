@@ -16,6 +16,7 @@
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/io.h"
+#include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
 
 namespace {
@@ -140,6 +141,69 @@ void request_transparent_huge_pages(char** argv) {
   ::unsetenv("HEXCMAP_REEXECUTED");  // exec failed: carry on without
 }
 
+Json base_complex_json(const std::string& path, const Loaded& l, const Base_complex_info& b) {
+  Json j;
+  j["file"] = path;
+  j["hexes"] = b.hexes;
+  j["nodes"] = b.nodes;
+  j["edges"] = b.edges;
+  j["faces"] = b.faces;
+  j["components"] = b.components;
+  j["blocks"] = b.blocks;
+  j["cut_surfaces"] = b.cut_surfaces;
+  j["singular_edges"] = b.singular_edges;
+  j["regular_edges"] = b.regular_edges;
+  j["euler"] = b.euler;
+  j["euler_mesh"] = b.euler_mesh;
+  j["valid"] = b.valid;
+  j["validity"] = b.validity;
+  Json warnings = Json::array();
+  for (const auto& w : l.read.warnings) warnings.push_back(w);
+  for (const auto& w : b.warnings) warnings.push_back(w);
+  j["warnings"] = warnings;
+  Json times;
+  times["read"] = l.seconds;
+  for (const auto& t : b.times) times[t.stage] = t.seconds;
+  j["seconds"] = times;
+  return j;
+}
+
+void print_base_complex(std::ostream& o, const std::string& path, const Loaded& l,
+                        const Base_complex_info& b) {
+  o << path << " (" << l.read.format << ")\n";
+  for (const auto& w : l.read.warnings) o << "  warning: " << w << "\n";
+  for (const auto& w : b.warnings) o << "  warning: " << w << "\n";
+  o << "  hexes " << b.hexes << "\n";
+  o << "  base-complex: " << b.nodes << " nodes, " << b.edges << " edges (" << b.singular_edges
+    << " singular, " << b.regular_edges << " regular), " << b.faces << " faces, " << b.components
+    << " components, " << b.blocks << " blocks";
+  if (b.cut_surfaces) o << " (" << b.cut_surfaces << " cut surfaces added)";
+  o << "\n  Euler characteristic: B " << b.euler << ", mesh " << b.euler_mesh << "\n";
+  o << "  invariants: " << b.validity << "\n";
+  o << "  time: read " << fixed(l.seconds, 3) << " s";
+  for (const auto& t : b.times) o << ", " << t.stage << " " << fixed(t.seconds, 3) << " s";
+  o << "\n";
+}
+
+/// Hexes with `component` and `block` arrays, B-edges as lines with
+/// `singular` and `valence`: in ParaView the blocks show coloured.
+void write_base_complex_vtk(const std::string& out, const Hex_mesh& mesh, const Base_complex_info& b) {
+  auto as_double = [](const std::vector<std::uint32_t>& v) { return std::vector<double>(v.begin(), v.end()); };
+  io::Cell_array component{"component", as_double(b.hex_component), {}};
+  io::Cell_array block{"block", as_double(b.hex_block), {}};
+  io::Cell_array singular{"singular", std::vector<double>(mesh.hexes.size(), 0), {}};
+  io::Cell_array valence{"valence", std::vector<double>(mesh.hexes.size(), 0), {}};
+  std::vector<Polyline> lines;
+  for (const auto& e : b.b_edges) {
+    lines.push_back(e.line);
+    component.line_values.push_back(-1);
+    block.line_values.push_back(-1);
+    singular.line_values.push_back(e.singular ? 1 : 0);
+    valence.line_values.push_back(e.valence);
+  }
+  io::write_vtk(out, mesh, {component, block, singular, valence}, lines);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -155,6 +219,13 @@ int main(int argc, char** argv) {
   info->add_option("-o,--output", out, "also write a VTK file: hexes with scaled_jacobian, "
                                        "singular curves as lines with valence");
   info->add_flag("--progress", progress, "print each stage on stderr as it starts");
+
+  auto* base = app.add_subcommand("base-complex", "the base-complex (§3.2): nodes, edges, faces, components, blocks");
+  base->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
+  base->add_flag("--json", json, "print JSON instead of text");
+  base->add_option("-o,--output", out, "also write a VTK file: hexes with component / block, "
+                                       "B-edges as lines with singular / valence");
+  base->add_flag("--progress", progress, "print each stage on stderr as it starts");
 
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", in, "input mesh")->required();
@@ -197,9 +268,23 @@ int main(int argc, char** argv) {
     const bool show = progress || l.mesh.hexes.size() > 200000;
     const auto t0 = std::chrono::steady_clock::now();
     if (show) std::cerr << "[hexcmap] read " << in << " in " << fixed(l.seconds, 2) << " s\n";
-    const Mesh_info m = analyze_mesh(l.mesh, [&](const std::string& stage) {
+    const Stage_callback announce = [&](const std::string& stage) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
-    });
+    };
+    if (*base) {
+      const Base_complex_info b = analyze_base_complex(l.mesh, announce);
+      if (!out.empty()) write_base_complex_vtk(out, l.mesh, b);
+      if (json)
+        std::cout << base_complex_json(in, l, b).dump(2) << "\n";
+      else
+        print_base_complex(std::cout, in, l, b);
+      if (!b.valid) {
+        std::cerr << "hexcmap: " << in << ": base-complex invariant failed: " << b.validity << "\n";
+        return 1;
+      }
+      return 0;
+    }
+    const Mesh_info m = analyze_mesh(l.mesh, announce);
     if (!out.empty()) write_info_vtk(out, l.mesh, m);
     if (json)
       std::cout << info_json(in, l, m).dump(2) << "\n";

@@ -112,6 +112,13 @@ inline std::uint32_t hex_id(const Lcc& m, Dart_const d) { return m.info(d).hex; 
 ///       equal the input's 8 vertex ids in file order; tested face by face.
 std::array<Dart, 8> hex_corner_darts(Lcc& m, Dart d);
 
+/// The dart of slot s (0..23) of the hex of `frame`, read in that frame:
+/// it lies in quad s / 4 of hex_faces_outward and runs between the corners
+/// of io/hex_mesh.h given by the slot (see src/cmap/local_hex.h); slot 0 is
+/// `frame` itself.  Built maps label their darts with these slots relative
+/// to the frame dart (Dart_data::slot).
+Dart dart_at_slot(Lcc& m, Dart frame, int s);
+
 /// Vertex ids of the 8 corners in the frame of d (see hex_corner_darts).
 std::array<std::uint32_t, 8> hex_corners(const Lcc& m, Dart_const d);
 

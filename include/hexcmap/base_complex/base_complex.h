@@ -1,0 +1,119 @@
+// hexcmap/base_complex/base_complex.h -- the base-complex B of a hex mesh
+// (§3.2, Algorithm 1), held as a second 3-map linked dart by dart to H.
+//
+// Separation surfaces start at every irregular edge (interior or boundary):
+// each interior quad at the edge, continued straight across every regular
+// interior edge (valence 4: the quad opposite across the edge,
+// beta<2,3,2>), until an irregular or boundary edge.  Hexes flooded across
+// quads that are neither separation nor boundary quads form the
+// *components*: the paper's |B_C|.
+//
+// B as a map: one combinatorial hexahedron per *block*, 3-sewn across
+// base-complex faces.  A block is a component whose hexes form an
+// a x b x c grid bounded by separation or boundary quads.  Where a
+// component is not such a cube (a ring around a closed singular curve with
+// no node: a periodic component), cuts are added by this rule, repeated
+// until every component is a cube:
+//   take the periodic component with the smallest hex id, its periodic
+//   direction (first of +x, +y, +z of that hex's frame whose straight walk
+//   returns to the hex) and its period L >= 3; add three cut surfaces, at
+//   the quads after steps 0, L/3 and 2L/3 of that walk, each traced straight
+//   like a separation surface.
+// Three is the fewest cuts of a cycle for which no two blocks share two
+// faces and no two B-edges join the same two nodes.  Both numbers are
+// reported: `components` (the partition, before cuts) and `blocks`.
+//
+// Dart links: B dart (block b, slot s) <-> H dart h_dart(): in the corner hex
+// of b at the B dart's corner, the H dart of the same slot; it has the same
+// corner vertex, runs along the first hex edge of the B-edge, lies in the
+// first quad of the B-face and in the block's corner hex.  The chain of hex
+// edges of a B-edge, the quads of a B-face and the hexes of a block are walks
+// from there (edge_chain, face_quads, block_hexes).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hexcmap/cmap/hex_map.h"
+#include "hexcmap/singularity/singularity.h"
+
+namespace hexcmap {
+
+/// The six directions of a hex's frame (io/hex_mesh.h axes).
+enum class Direction : int { minus_x, plus_x, minus_y, plus_y, minus_z, plus_z };
+
+/// The dart, in the frame of `frame`, of the quad on side `dir`, running
+/// as slot 4 f of that face (f in hex_faces_outward order).
+Dart side_dart(Lcc& m, Dart frame, Direction dir);
+
+/// The frame of the neighbouring hex across side `dir`, with axes parallel
+/// to those of `frame` (corner 0 of the neighbour touches the hex of frame).
+/// \pre the quad on that side is not on the boundary (not 3-free)
+Dart neighbour_frame(Lcc& m, Dart frame, Direction dir);
+
+struct Block {
+  std::array<int, 3> size{};            ///< hexes along x, y, z of the block frame
+  std::array<Dart, 8> corner_frames{};  ///< H frame of the corner hex at block corner i
+  std::uint32_t component = 0;          ///< partition class
+};
+
+struct Base_complex {
+  /// Per H hex id.
+  std::vector<std::uint32_t> hex_component, hex_block;
+  /// Per H quad side 6 hex + face (hex_faces_outward order of the hex's
+  /// file frame): 1 = on a separation surface, 2 = boundary, 4 = on a cut.
+  std::vector<std::uint8_t> quad_flags;
+  std::size_t components = 0;  ///< |B_C|: classes of the partition, before cuts
+  std::size_t cut_surfaces = 0;
+  std::vector<Block> blocks;   ///< block id = hex id in `map`
+  Hex_map map;                 ///< B; vertex attribute points are H's positions
+  std::vector<std::uint32_t> node_vertex;  ///< B vertex id -> H vertex id
+  // Cells of B:
+  std::size_t nodes = 0, edges = 0, faces = 0;
+  std::size_t singular_edges = 0, regular_edges = 0;
+  std::int64_t euler = 0;
+  /// Empty when B could be built; else why not (then `map` is empty and only
+  /// the partition is meaningful).
+  std::string error;
+
+  Base_complex() = default;
+  Base_complex(const Base_complex&) = delete;  // B's handles live in `map`
+  Base_complex& operator=(const Base_complex&) = delete;
+  void clear();
+};
+
+/// Extracts B into `bc` (cleared first).
+/// \pre h built by build_hex_map and valid; s = extract_singularity(h).
+/// \post bc.error empty and check_base_complex(bc, h, s).ok(), or bc.error
+///       says why B could not be built (the partition is still filled).
+void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc);
+
+/// H dart of B dart `b` (see the header comment).
+Dart h_dart(const Base_complex& bc, Hex_map& h, Dart_const b);
+/// The hex edges of the B-edge of `b`, each as an H dart running along `b`.
+std::vector<Dart> edge_chain(const Base_complex& bc, Hex_map& h, Dart_const b);
+/// The quads of the B-face of `b` seen from b's block (H darts, one per quad).
+std::vector<Dart> face_quads(const Base_complex& bc, Hex_map& h, Dart_const b);
+/// The H hex frames of block `block`, x fastest.
+std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t block);
+
+/// The invariants, checked in this order; the report names the first that fails.
+///  B1 the B map is valid (check_validity)
+///  B2 chi(B) = chi(H)
+///  B3 each block's hexes form its a x b x c grid, bounded by separation,
+///     cut or boundary quads and with none inside
+///  B4 every hex lies in exactly one block
+///  B5 the singular B-edges cover exactly the singular curves: the hex edges
+///     of each B-edge are all irregular of one type or all regular, and the
+///     irregular ones are exactly those of S
+///  B6 a B-edge's valence (blocks around it) equals its hex edges' valence
+struct Base_complex_report {
+  std::string failed;  ///< "" or "B3 block grid: block 4: ..."
+  bool ok() const { return failed.empty(); }
+};
+Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
+                                       const Singularity_structure& s);
+
+}  // namespace hexcmap

@@ -1,0 +1,39 @@
+// hexcmap/report/base_complex_info.h -- the `hexcmap base-complex` analysis
+// behind a plain interface (no CGAL in this header).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hexcmap/cmap/build_error.h"
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/report/mesh_info.h"
+
+namespace hexcmap {
+
+struct B_edge_line {
+  Polyline line;        ///< H vertex ids along the B-edge
+  bool singular = false;
+  int valence = 0;
+  bool boundary = false;
+};
+
+struct Base_complex_info {
+  std::size_t hexes = 0;
+  std::size_t nodes = 0, edges = 0, faces = 0, components = 0, blocks = 0, cut_surfaces = 0;
+  std::size_t singular_edges = 0, regular_edges = 0;
+  std::int64_t euler = 0, euler_mesh = 0;
+  bool valid = false;
+  std::string validity;                    ///< "valid" or the failed invariant
+  std::vector<std::uint32_t> hex_component, hex_block;
+  std::vector<B_edge_line> b_edges;
+  std::vector<std::string> warnings;
+  std::vector<Stage_time> times;
+};
+
+/// Builds H, extracts S and B, checks B's invariants.
+/// \throws Build_error when the mesh is not a manifold hex mesh.
+Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_stage = {});
+
+}  // namespace hexcmap

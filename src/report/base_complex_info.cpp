@@ -1,0 +1,55 @@
+#include "hexcmap/report/base_complex_info.h"
+
+#include "hexcmap/base_complex/base_complex.h"
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/topology.h"
+#include "hexcmap/cmap/validity.h"
+#include "stage_clock.h"
+
+namespace hexcmap {
+
+Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_stage) {
+  Base_complex_info info;
+  Stage_clock clock(info.times, on_stage);
+  Hex_map h;
+  info.warnings = clock.run("build", [&] { return build_hex_map(mesh, h); }).warnings;
+  Cell_counts cells;
+  const Validity_report v = clock.run("validity", [&] { return check_validity(h, &cells); });
+  if (!v.ok()) throw Build_error("invalid map: " + v.to_string());
+  const Singularity_structure s = clock.run("singularity", [&] { return extract_singularity(h); });
+  Base_complex bc;
+  clock.run("base-complex", [&] { extract_base_complex(h, s, bc); return 0; });
+  const Base_complex_report r = clock.run("invariants", [&] { return check_base_complex(bc, h, s); });
+  info.hexes = h.number_of_hexes();
+  info.nodes = bc.nodes;
+  info.edges = bc.edges;
+  info.faces = bc.faces;
+  info.components = bc.components;
+  info.blocks = bc.blocks.size();
+  info.cut_surfaces = bc.cut_surfaces;
+  info.singular_edges = bc.singular_edges;
+  info.regular_edges = bc.regular_edges;
+  info.euler = bc.euler;
+  info.euler_mesh = cells.euler();
+  info.valid = r.ok();
+  info.validity = r.ok() ? "valid" : r.failed;
+  info.hex_component = bc.hex_component;
+  info.hex_block = bc.hex_block;
+  if (bc.error.empty()) {
+    const Lcc& bm = bc.map.lcc;
+    for (auto it = bm.one_dart_per_cell<1>().begin(); it != bm.one_dart_per_cell<1>().end(); ++it) {
+      B_edge_line l;
+      const auto chain = edge_chain(bc, h, it);
+      for (const Dart d : chain) l.line.vertices.push_back(vertex_id(h.lcc, d));
+      l.line.vertices.push_back(vertex_id(h.lcc, h.lcc.beta(chain.back(), 1)));
+      const Edge_valence e = edge_valence(h.lcc, chain.front());
+      l.singular = e.irregular();
+      l.valence = e.valence;
+      l.boundary = e.boundary;
+      info.b_edges.push_back(std::move(l));
+    }
+  }
+  return info;
+}
+
+}  // namespace hexcmap
