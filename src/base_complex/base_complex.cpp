@@ -281,21 +281,21 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
                  " is not a topological cube (" + failure + ")";
       return;
     }
-    // The cut rule (header): three cuts along the first periodic direction.
+    // The cut rule (header): two cuts along the first periodic direction.
     const Dart f0 = h.hex_darts[first[failed_class]];
     bool cut_made = false;
     for (int axis = 0; axis < 3 && !cut_made; ++axis) {
       const Walk w = walk(m, flags, f0, positive(axis), static_cast<int>(class_size[failed_class]));
       if (!w.closed) continue;
       const int period = w.steps;
-      if (period < 3) {
+      if (period < 2) {
         bc.error = "component of hex " + std::to_string(first[failed_class]) +
-                   " is periodic with period " + std::to_string(period) + " < 3: cannot cut";
+                   " is periodic with period 1: cannot cut";
         return;
       }
       Dart x = f0;
       for (int step = 0; step < period; ++step) {
-        if (step == 0 || step == period / 3 || step == 2 * period / 3) {
+        if (step == 0 || step == period / 2) {
           mark_quad(m, flags, side_dart(m, x, positive(axis)), cut, queue);
           ++bc.cut_surfaces;
         }

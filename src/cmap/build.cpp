@@ -99,7 +99,7 @@ Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::ui
   Build_report report;
   detail::Face_matching matching{opposite, 0};
   detail::check_given_matching(mesh, matching);
-  detail::check_manifold(mesh, matching);
+  detail::check_manifold(mesh, matching, /*allow_multi_edges=*/true);
   report.boundary_faces = matching.boundary_faces;
   report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
   create_darts(mesh, matching, map);

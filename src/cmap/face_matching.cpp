@@ -240,7 +240,7 @@ std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
   return flipped;
 }
 
-void check_manifold(const Hex_mesh& mesh, const Face_matching& m) {
+void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_multi_edges) {
   const std::size_t nh = mesh.hexes.size();
   Union_find corners(8 * nh), edges(12 * nh);
   for (std::uint32_t fs = 0; fs < 6 * nh; ++fs) {
@@ -260,7 +260,7 @@ void check_manifold(const Hex_mesh& mesh, const Face_matching& m) {
   // Each edge class is one edge of the map; two classes on one vertex pair
   // are hexes meeting along an edge with no quad between them.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> edge_classes;
-  for (std::uint32_t s = 0; s < 12 * nh; ++s) {
+  for (std::uint32_t s = 0; s < 12 * nh && !allow_multi_edges; ++s) {
     if (edges.find(s) != s) continue;
     const auto& h = mesh.hexes[s / 12];
     const auto& e = hex_edges[s % 12];

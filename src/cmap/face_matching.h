@@ -41,9 +41,11 @@ void check_given_matching(const Hex_mesh& mesh, Face_matching& m);
 std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
                                 std::vector<std::string>& warnings);
 
-/// Rejects non-manifold edges and vertices: every vertex's hex corners, and
-/// every edge's hex edges, must be connected across glued quads.
-/// \pre m = match_faces(mesh) and the orientation is consistent
-void check_manifold(const Hex_mesh& mesh, const Face_matching& m);
+/// Rejects non-manifold vertices (every vertex's hex corners must be
+/// connected across glued quads) and, unless `allow_multi_edges`, two edges
+/// between the same two vertices (in a mesh: hexes meeting along an edge
+/// with no quad between them; in a block complex they are legitimate).
+/// \pre m = match_faces(mesh) or a checked given matching
+void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_multi_edges = false);
 
 }  // namespace hexcmap::detail

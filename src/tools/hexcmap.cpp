@@ -234,9 +234,9 @@ int main(int argc, char** argv) {
   std::string kind;
   std::vector<int> sizes;
   auto* gen = app.add_subcommand("generate", "write a generated mesh of known structure");
-  gen->add_option("KIND", kind, "grid NX NY NZ | column N S LAYERS")
+  gen->add_option("KIND", kind, "grid NX NY NZ | column N S LAYERS | torus N S SEGMENTS")
       ->required()
-      ->check(CLI::IsMember({"grid", "column"}));
+      ->check(CLI::IsMember({"grid", "column", "torus"}));
   gen->add_option("SIZES", sizes, "three sizes")->required()->expected(3);
   gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
 
@@ -249,8 +249,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*gen) {
-      const Hex_mesh m = kind == "grid" ? generate::grid(sizes[0], sizes[1], sizes[2])
-                                        : generate::singular_column(sizes[0], sizes[1], sizes[2]);
+      const Hex_mesh m = kind == "grid"     ? generate::grid(sizes[0], sizes[1], sizes[2])
+                         : kind == "column" ? generate::singular_column(sizes[0], sizes[1], sizes[2])
+                                            : generate::singular_torus(sizes[0], sizes[1], sizes[2]);
       io::write_mesh(out, m);
       std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size()
                 << " hexes\n";

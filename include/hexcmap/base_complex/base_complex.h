@@ -16,11 +16,11 @@
 // until every component is a cube:
 //   take the periodic component with the smallest hex id, its periodic
 //   direction (first of +x, +y, +z of that hex's frame whose straight walk
-//   returns to the hex) and its period L >= 3; add three cut surfaces, at
-//   the quads after steps 0, L/3 and 2L/3 of that walk, each traced straight
-//   like a separation surface.
-// Three is the fewest cuts of a cycle for which no two blocks share two
-// faces and no two B-edges join the same two nodes.  Both numbers are
+//   returns to the hex) and its period L >= 2; add two cut surfaces, at the
+//   quads after steps 0 and L/2 of that walk, each traced straight like a
+//   separation surface (so it cuts every component it crosses).
+// Two is the fewest cuts of a cycle: with one, a block's two ends would be
+// the same quads and its 8 corners only 4 vertices.  Both numbers are
 // reported: `components` (the partition, before cuts) and `blocks`.
 //
 // Dart links: B dart (block b, slot s) <-> H dart h_dart(): in the corner hex

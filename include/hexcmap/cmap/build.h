@@ -46,8 +46,11 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map);
 /// share vertex sets in more than one way (blocks of a base-complex), where
 /// matching by vertices would be ambiguous.
 /// \pre hexes positively ordered (no re-orientation is made)
+/// Two edges may join the same two vertices, and two hexes may share more
+/// than one quad (both happen in base-complexes).
 /// \throws Build_error when the gluing is not symmetric, glues quads that
-///         are not the same oppositely oriented quad, or is non-manifold.
+///         are not the same oppositely oriented quad, or leaves a vertex
+///         whose hexes are not connected across quads.
 /// \post as build_hex_map
 Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& opposite,
                                  Hex_map& map);
