@@ -30,43 +30,54 @@ std::array<std::uint32_t, 8> hex_corners(const Lcc& m, Dart_const d) {
           vertex_id(m, m.beta(top, 1, 1))};
 }
 
+namespace {
+
 /// Walk from slot 0 of a hex to slot s with beta1 / beta2 only (hex-local).
-Dart dart_at_slot(Lcc& m, Dart frame, int s) {
-  // Slot 4f+i: reach face f's slot 4f, then beta1 i times.  The first slot of
-  // each face is reached from slot 0 through a fixed short path, found once.
-  struct Paths {
-    std::array<std::array<int, 6>, 6> ops{};  // sequence of 1 / 2, 0-terminated
-    Paths() {
-      std::array<int, 24> parent{}, via{};
-      parent.fill(-1);
-      parent[0] = 0;
-      std::array<int, 24> queue{};
-      int head = 0, tail = 0;
-      queue[tail++] = 0;
-      while (head < tail) {
-        const int s = queue[head++];
-        for (const int op : {1, 2}) {
-          const int t = op == 1 ? local_hex::next(s) : local_hex::beta2[s];
-          if (parent[t] >= 0) continue;
-          parent[t] = s, via[t] = op, queue[tail++] = t;
-        }
-      }
-      for (int f = 0; f < 6; ++f) {
-        std::array<int, 6> rev{};
-        int n = 0;
-        for (int s = 4 * f; s != 0; s = parent[s]) rev[n++] = via[s];
-        for (int i = 0; i < n; ++i) ops[f][i] = rev[n - 1 - i];
+struct Slot_paths {
+  std::array<std::array<int, 6>, 6> ops{};  // sequence of 1 / 2, 0-terminated
+  Slot_paths() {
+    std::array<int, 24> parent{}, via{};
+    parent.fill(-1);
+    parent[0] = 0;
+    std::array<int, 24> queue{};
+    int head = 0, tail = 0;
+    queue[tail++] = 0;
+    while (head < tail) {
+      const int s = queue[head++];
+      for (const int op : {1, 2}) {
+        const int t = op == 1 ? local_hex::next(s) : local_hex::beta2[s];
+        if (parent[t] >= 0) continue;
+        parent[t] = s, via[t] = op, queue[tail++] = t;
       }
     }
-  };
-  static const Paths paths;
-  Dart d = frame;
-  for (const int op : paths.ops[s / 4]) {
+    for (int f = 0; f < 6; ++f) {
+      std::array<int, 6> rev{};
+      int n = 0;
+      for (int s = 4 * f; s != 0; s = parent[s]) rev[n++] = via[s];
+      for (int i = 0; i < n; ++i) ops[f][i] = rev[n - 1 - i];
+    }
+  }
+};
+
+const Slot_paths& slot_paths() {
+  static const Slot_paths paths;
+  return paths;
+}
+
+template <class Map, class D>
+D walk_to_slot(Map& m, D frame, int s) {
+  D d = frame;
+  for (const int op : slot_paths().ops[s / 4]) {
     if (op == 0) break;
     d = m.beta(d, op);
   }
   for (int i = 0; i < s % 4; ++i) d = m.beta(d, 1);
   return d;
 }
+
+}  // namespace
+
+Dart dart_at_slot(Lcc& m, Dart frame, int s) { return walk_to_slot(m, frame, s); }
+Dart_const dart_at_slot(const Lcc& m, Dart_const frame, int s) { return walk_to_slot(m, frame, s); }
 
 }  // namespace hexcmap

@@ -32,7 +32,24 @@ TEST(Validity, V1_CgalValidityCatchesABrokenInvolution) {
   b.map.lcc.dart_link_beta<3>(d, b.map.lcc.beta(e, 1));  // d -> x but x does not point back
   const Validity_report r = check_validity(b.map);
   EXPECT_EQ(r.failed, Validity_clause::cgal_valid) << r.to_string();
+  EXPECT_NE(r.detail.find("beta3 is not an involution"), std::string::npos) << r.detail;
+  EXPECT_FALSE(b.map.lcc.is_valid());  // CGAL agrees
   b.map.lcc.dart_link_beta<3>(d, e);
+  EXPECT_TRUE(b.map.lcc.is_valid());
+  EXPECT_VALID_HEX_MAP(b.map);
+}
+
+TEST(Validity, V1_VertexAttributeMustFollowTheOrbit) {
+  Built b(generate::grid(2, 1, 1));
+  Lcc& m = b.map.lcc;
+  const Dart d = m.beta(b.map.hex_darts[0], 1);  // a dart at vertex 1
+  const Vertex_handle old = m.vertex_attribute(d);
+  m.set_dart_attribute<0>(d, b.map.vertices[0]);  // only this dart changes
+  const Validity_report r = check_validity(b.map);
+  EXPECT_EQ(r.failed, Validity_clause::cgal_valid) << r.to_string();
+  EXPECT_NE(r.detail.find("0-orbit"), std::string::npos) << r.detail;
+  EXPECT_FALSE(m.is_valid());  // CGAL agrees
+  m.set_dart_attribute<0>(d, old);
   EXPECT_VALID_HEX_MAP(b.map);
 }
 
@@ -90,7 +107,7 @@ TEST(Validity, V6_HexIdDisagreesWithOrbit) {
   const Validity_report r = check_validity(b.map);
   EXPECT_EQ(r.failed, Validity_clause::cached_data) << r.to_string();
   EXPECT_EQ(r.element, "hex 1");
-  EXPECT_NE(r.detail.find("holds a dart with hex id 0"), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("holds a dart labelled hex 0"), std::string::npos) << r.detail;
 }
 
 TEST(Validity, V6_VertexTableDisagrees) {

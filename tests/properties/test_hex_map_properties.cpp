@@ -25,7 +25,8 @@ std::filesystem::path temp_dir() {
 
 /// Fails the property with the report, after writing the mesh for ParaView.
 void require_valid(const Hex_map& map, const Hex_mesh& mesh, const char* property) {
-  const Validity_report r = check_validity(map);
+  // Both the dart-by-dart V1 and CGAL's own is_valid().
+  const Validity_report r = check_validity(map, nullptr, /*cgal_is_valid=*/true);
   if (r.ok()) return;
   const auto file = temp_dir() / (std::string("hexcmap-counterexample-") + property + ".vtk");
   try {

@@ -118,6 +118,7 @@ std::array<Dart, 8> hex_corner_darts(Lcc& m, Dart d);
 /// `frame` itself.  Built maps label their darts with these slots relative
 /// to the frame dart (Dart_data::slot).
 Dart dart_at_slot(Lcc& m, Dart frame, int s);
+Dart_const dart_at_slot(const Lcc& m, Dart_const frame, int s);
 
 /// Vertex ids of the 8 corners in the frame of d (see hex_corner_darts).
 std::array<std::uint32_t, 8> hex_corners(const Lcc& m, Dart_const d);

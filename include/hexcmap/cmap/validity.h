@@ -8,15 +8,17 @@
 //  V2 only 3-free darts: no dart is 1-free or 2-free (each hex is closed;
 //     the boundary is where beta3 is free).      proofs: sew_valid, unsew_valid
 //  V3 every face is a quad: every beta1 cycle has length 4.
-//  V4 every volume is a combinatorial hexahedron
-//     (Lcc::is_volume_combinatorial_hexahedron).
+//  V4 every volume is a combinatorial hexahedron: from hex_darts[h], the 24
+//     slot walks reach 24 distinct darts linked by beta1 and beta2 as the
+//     slot tables of a cube say.
 //  V5 the boundary is a closed quad surface and the mesh a 3-manifold: the
 //     3-free darts pair up across boundary edges, and each vertex's star is a
 //     ball (interior) or half-ball (boundary): its link has Euler
 //     characteristic 2 or 1 and, on the boundary, one cycle of boundary quads.
-//  V6 cached data agrees with the orbits: every dart's hex id (Dart_data) is
-//     constant on its 3-orbit and names one volume; hex_darts[h] lies in hex
-//     h; vertices[i] carries id i and belongs to a 0-orbit. proofs: orbits_partition
+//  V6 cached data agrees with the orbits: the dart at slot s of hex h
+//     carries Dart_data (h, s), so hex ids are constant on 3-orbits; the
+//     registered hexes hold all darts; vertices[i] carries id i and is the
+//     attribute of a dart.                         proofs: orbits_partition
 #pragma once
 
 #include <string>
@@ -49,9 +51,12 @@ struct Validity_report {
 };
 
 /// Checks clauses V1..V6 and reports the first that fails with its element.
-/// When `counts` is given and the map is valid, it receives the cell counts
-/// that V5 computes anyway (the same as count_cells, without a second pass).
-/// Cost: linear in the darts (about 3 s for 1M hexes, most of it in V1).
-Validity_report check_validity(const Hex_map& map, Cell_counts* counts = nullptr);
+/// V1 checks CGAL's conditions dart by dart (as Combinatorial_map::is_valid
+/// states them); with `cgal_is_valid` it also runs CGAL's own is_valid()
+/// (several times slower; the tests do).  When `counts` is given and the map
+/// is valid, it receives the cell counts that V5 computes anyway.
+/// Cost: linear in the darts, no allocation per orbit.
+Validity_report check_validity(const Hex_map& map, Cell_counts* counts = nullptr,
+                               bool cgal_is_valid = false);
 
 }  // namespace hexcmap
