@@ -50,6 +50,9 @@ TEST(Validity, V1_VertexAttributeMustFollowTheOrbit) {
   EXPECT_NE(r.detail.find("0-orbit"), std::string::npos) << r.detail;
   EXPECT_FALSE(m.is_valid());  // CGAL agrees
   m.set_dart_attribute<0>(d, old);
+  // set_dart_attribute also moved vertex 0's dart to d: V6 sees it.
+  EXPECT_EQ(check_validity(b.map).failed, Validity_clause::cached_data);
+  m.set_dart_of_attribute<0>(b.map.vertices[0], b.map.hex_darts[0]);
   EXPECT_VALID_HEX_MAP(b.map);
 }
 
