@@ -1,6 +1,7 @@
 #include "hexcmap/base_complex/base_complex.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <unordered_map>
 
@@ -103,7 +104,7 @@ std::size_t flood(Hex_map& h, const std::vector<std::uint8_t>& flags, std::uint8
       const std::uint32_t hex = queue.back();
       queue.pop_back();
       for (int f = 0; f < 6; ++f) {
-        const Dart x = dart_at_slot(m, h.hex_darts[hex], 4 * f);
+        const Dart x = side_dart(m, h.hex_darts[hex], static_cast<Direction>(f));
         if (flags[side_index(m, x)] & stop) continue;
         const std::uint32_t n = hex_id(m, m.beta(x, 3));
         if (label[n] == unassigned) label[n] = classes, queue.push_back(n);
@@ -190,21 +191,22 @@ std::string read_block(Lcc& m, const std::vector<std::uint8_t>& flags, Dart seed
   return "";
 }
 
-/// The quads of face `face` (hex_faces_outward order) of a block, seen from
-/// inside the block, x fastest.
-std::vector<Dart> block_face_quads(const Base_complex& bc, Hex_map& h, std::uint32_t block, int face) {
+/// The quads of the six faces (hex_faces_outward order) of a block, seen
+/// from inside the block, x fastest; one walk over the block's hexes.
+std::array<std::vector<Dart>, 6> block_sides(const Base_complex& bc, Hex_map& h, std::uint32_t block) {
   constexpr int normal_axis[6] = {2, 2, 1, 1, 0, 0};
   constexpr int high_side[6] = {0, 1, 0, 1, 0, 1};
   const Block& bl = bc.blocks[block];
-  const int n = normal_axis[face];
   const int a = bl.size[0], b = bl.size[1];
-  std::vector<Dart> quads;
+  std::array<std::vector<Dart>, 6> sides;
   const std::vector<Dart> hexes = block_hexes(bc, h, block);
   for (std::size_t i = 0; i < hexes.size(); ++i) {
     const int at[3] = {static_cast<int>(i % a), static_cast<int>(i / a % b), static_cast<int>(i / a / b)};
-    if (at[n] == (high_side[face] ? bl.size[n] - 1 : 0)) quads.push_back(dart_at_slot(h.lcc, hexes[i], 4 * face));
+    for (int face = 0; face < 6; ++face)
+      if (at[normal_axis[face]] == (high_side[face] ? bl.size[normal_axis[face]] - 1 : 0))
+        sides[face].push_back(dart_at_slot(h.lcc, hexes[i], 4 * face));
   }
-  return quads;
+  return sides;
 }
 
 }  // namespace
@@ -220,9 +222,20 @@ void Base_complex::clear() {
   nodes = edges = faces = singular_edges = regular_edges = 0;
   euler = 0;
   error.clear();
+  times.clear();
 }
 
-Dart side_dart(Lcc& m, Dart frame, Direction dir) { return dart_at_slot(m, frame, 4 * face_of(dir)); }
+Dart side_dart(Lcc& m, Dart f, Direction dir) {
+  switch (dir) {
+    case Direction::minus_z: return f;
+    case Direction::minus_y: return m.beta(f, 2);
+    case Direction::plus_x: return m.beta(f, 1, 2);
+    case Direction::minus_x: return m.beta(f, 0, 2);
+    case Direction::plus_y: return m.beta(f, 1, 1, 2);
+    case Direction::plus_z: return m.beta(f, 2, 1, 1, 2);
+  }
+  return f;
+}
 
 Dart neighbour_frame(Lcc& m, Dart f, Direction dir) {
   switch (dir) {
@@ -239,12 +252,18 @@ Dart neighbour_frame(Lcc& m, Dart f, Direction dir) {
 void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc) {
   Lcc& m = h.lcc;
   bc.clear();
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage) {
+    const auto t = std::chrono::steady_clock::now();
+    bc.times.emplace_back(stage, std::chrono::duration<double>(t - t0).count());
+    t0 = t;
+  };
   const std::size_t nh = h.number_of_hexes();
   bc.quad_flags.assign(6 * nh, 0);
   auto& flags = bc.quad_flags;
   for (std::uint32_t hex = 0; hex < nh; ++hex)
     for (int f = 0; f < 6; ++f) {
-      const Dart x = dart_at_slot(m, h.hex_darts[hex], 4 * f);
+      const Dart x = side_dart(m, h.hex_darts[hex], static_cast<Direction>(f));
       if (m.is_free(x, 3)) flags[side_index(m, x)] |= boundary;
     }
   // Separation surfaces: every interior quad at an irregular edge, traced.
@@ -255,12 +274,16 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
         for (const Dart q : {x, m.beta(x, 2)})
           if (!m.is_free(q, 3)) mark_quad(m, flags, q, separation, queue);
   trace_surface(m, flags, queue, separation);
+  lap("separation surfaces");
   bc.components = flood(h, flags, separation | boundary, bc.hex_component);
+  lap("components");
 
   // Blocks, with cuts where a class is periodic.
   for (int round = 0;; ++round) {
     std::vector<std::uint32_t> first, hex_class;
     const std::size_t classes = flood(h, flags, separation | boundary | cut, hex_class, &first);
+    // (Before any cut this is the component flood again; it also gives each
+    // class's first hex, which the cut rule needs.)
     std::vector<std::size_t> class_size(classes, 0);
     for (auto c : hex_class) ++class_size[c];
     bc.hex_block.assign(nh, unassigned);
@@ -311,10 +334,12 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
     }
   }
 
+  lap("blocks");
   // B as a map: block corners are the nodes; blocks glued block face to block face.
   std::unordered_map<std::uint32_t, std::uint32_t> node_of;
   Hex_mesh blocks_mesh;
   std::vector<std::uint32_t> side_owner(6 * nh, unassigned);
+  std::vector<std::array<std::vector<Dart>, 6>> sides(bc.blocks.size());
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
     Hex_vertices corners;
     for (int i = 0; i < 8; ++i) {
@@ -328,14 +353,14 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
       corners[i] = it->second;
     }
     blocks_mesh.hexes.push_back(corners);
+    sides[b] = block_sides(bc, h, b);
     for (int f = 0; f < 6; ++f)
-      for (const Dart q : block_face_quads(bc, h, b, f))
-        side_owner[side_index(m, q)] = 6 * b + f;
+      for (const Dart q : sides[b][f]) side_owner[side_index(m, q)] = 6 * b + f;
   }
   std::vector<std::uint32_t> opposite(6 * bc.blocks.size(), unassigned);
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b)
     for (int f = 0; f < 6; ++f) {
-      const auto quads = block_face_quads(bc, h, b, f);
+      const auto& quads = sides[b][f];
       std::uint32_t other = unassigned;
       for (std::size_t i = 0; i < quads.size(); ++i) {
         const std::uint32_t o = m.is_free(quads[i], 3) ? unassigned : side_owner[side_index(m, m.beta(quads[i], 3))];
@@ -355,6 +380,7 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
     bc.error = std::string("the blocks do not form a 3-map: ") + e.what();
     return;
   }
+  lap("block map");
   const Cell_counts cells = count_cells(bc.map);
   bc.nodes = cells.vertices;
   bc.edges = cells.edges;
@@ -363,6 +389,7 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
   Lcc& b = bc.map.lcc;
   for (auto it = b.one_dart_per_cell<1>().begin(); it != b.one_dart_per_cell<1>().end(); ++it)
     (edge_valence(m, h_dart(bc, h, it)).irregular() ? bc.singular_edges : bc.regular_edges)++;
+  lap("counts");
 }
 
 Dart h_dart(const Base_complex& bc, Hex_map& h, Dart_const b) {
@@ -399,7 +426,7 @@ std::vector<Dart> edge_chain(const Base_complex& bc, Hex_map& h, Dart_const b) {
 
 std::vector<Dart> face_quads(const Base_complex& bc, Hex_map& h, Dart_const b) {
   const Lcc& bm = bc.map.lcc;
-  return block_face_quads(bc, h, bm.info(b).hex, static_cast<int>(bm.info(b).slot / 4));
+  return block_sides(bc, h, bm.info(b).hex)[bm.info(b).slot / 4];
 }
 
 std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t block) {

@@ -34,6 +34,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hexcmap/cmap/hex_map.h"
@@ -44,8 +45,8 @@ namespace hexcmap {
 /// The six directions of a hex's frame (io/hex_mesh.h axes).
 enum class Direction : int { minus_x, plus_x, minus_y, plus_y, minus_z, plus_z };
 
-/// The dart, in the frame of `frame`, of the quad on side `dir`, running
-/// as slot 4 f of that face (f in hex_faces_outward order).
+/// A dart of the quad on side `dir` of the hex of `frame` (read in that
+/// frame): -z frame, -y b2, +x b12, -x b02, +y b112, +z b2112.
 Dart side_dart(Lcc& m, Dart frame, Direction dir);
 
 /// The frame of the neighbouring hex across side `dir`, with axes parallel
@@ -77,6 +78,8 @@ struct Base_complex {
   /// Empty when B could be built; else why not (then `map` is empty and only
   /// the partition is meaningful).
   std::string error;
+  /// Seconds spent in each stage of the extraction.
+  std::vector<std::pair<std::string, double>> times;
 
   Base_complex() = default;
   Base_complex(const Base_complex&) = delete;  // B's handles live in `map`
