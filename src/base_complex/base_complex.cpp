@@ -30,72 +30,126 @@ constexpr std::array<int, 3> corner_coords(int c) {
           c >= 4 ? 1 : 0};
 }
 
-std::size_t side_index(const Lcc& m, Dart_const d) {
-  return 6 * static_cast<std::size_t>(m.info(d).hex) + m.info(d).slot / 4;
+// ---- H as index arrays -------------------------------------------------------
+// The extraction walks millions of darts; it does so on an index copy of H:
+// dart (hex h, slot s) is the integer 24 h + s, beta1 and beta2 are the slot
+// tables of one hexahedron, beta3 is an array.  Nothing else of the map is read.
+
+using Idx = std::uint32_t;
+constexpr Idx no_dart = 0xffffffffu;
+
+/// beta3 of H in index form.
+std::vector<Idx> index_beta3(const Hex_map& h) {
+  const Lcc& m = h.lcc;
+  std::vector<Idx> twin(24 * h.number_of_hexes(), no_dart);
+  for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it)
+    if (!m.is_free(it, 3)) twin[24 * m.info(it).hex + m.info(it).slot] = 24 * m.info(m.beta(it, 3)).hex + m.info(m.beta(it, 3)).slot;
+  return twin;
 }
 
-bool regular_interior(const Lcc& m, Dart_const d) {
-  const Edge_valence e = edge_valence(m, d);
-  return !e.boundary && e.valence == 4;
-}
+struct Index_view {
+  const std::vector<Idx>& twin;  // beta3, or no_dart
+
+  static Idx of(const Lcc& m, Dart_const d) { return 24 * m.info(d).hex + m.info(d).slot; }
+  static Idx b1(Idx x) { return x - x % 24 + local_hex::next(x % 24); }
+  static Idx b0(Idx x) { return x - x % 24 + 4 * (x % 24 / 4) + (x % 4 + 3) % 4; }
+  static Idx b2(Idx x) { return x - x % 24 + local_hex::beta2[x % 24]; }
+  Idx b3(Idx x) const { return twin[x]; }
+  bool free3(Idx x) const { return twin[x] == no_dart; }
+  static std::size_t side(Idx x) { return 6 * (x / 24) + x % 24 / 4; }
+  static std::uint32_t hex(Idx x) { return x / 24; }
+
+  /// beta2 beta3 beta2 etc. spelled as in CGAL's beta(d, i, j, ...): left to right.
+  template <class... I>
+  Idx beta(Idx x, I... is) const {
+    for (const int i : {static_cast<int>(is)...})
+      x = i == 0 ? b0(x) : i == 1 ? b1(x) : i == 2 ? b2(x) : b3(x);
+    return x;
+  }
+  bool regular_interior(Idx d) const {
+    int n = 1;
+    for (Idx x = d;;) {
+      const Idx y = b2(x);
+      if (free3(y)) return false;
+      x = b3(y);
+      if (x == d) return n == 4;
+      if (++n > 4) return false;
+    }
+  }
+  Idx side_dart(Idx f, Direction d) const {
+    switch (d) {
+      case Direction::minus_z: return f;
+      case Direction::minus_y: return b2(f);
+      case Direction::plus_x: return beta(f, 1, 2);
+      case Direction::minus_x: return beta(f, 0, 2);
+      case Direction::plus_y: return beta(f, 1, 1, 2);
+      case Direction::plus_z: return beta(f, 2, 1, 1, 2);
+    }
+    return f;
+  }
+  Idx neighbour_frame(Idx f, Direction d) const {
+    switch (d) {
+      case Direction::plus_x: return beta(f, 1, 2, 3, 2, 1);
+      case Direction::minus_x: return beta(f, 0, 2, 3, 2, 0);
+      case Direction::plus_y: return beta(f, 1, 1, 2, 3, 2);
+      case Direction::minus_y: return beta(f, 2, 3, 2, 1, 1);
+      case Direction::plus_z: return beta(f, 2, 1, 1, 2, 3);
+      case Direction::minus_z: return beta(f, 3, 2, 1, 1, 2);
+    }
+    return f;
+  }
+};
 
 /// One dart per hex around the edge of d, all with the origin of d, in
 /// rotation order (from a boundary side when the edge is on the boundary).
-std::vector<Dart> around_edge(Lcc& m, Dart d) {
+std::vector<Idx> around_edge(const Index_view& g, Idx d) {
   // Rewind (x -> beta3 then beta2) to a 3-free side, or stop after a full turn.
-  Dart start = d;
-  for (Dart x = d; !m.is_free(x, 3);) {
-    x = m.beta(x, 3, 2);
+  Idx start = d;
+  for (Idx x = d; !g.free3(x);) {
+    x = g.b2(g.b3(x));
     if (x == d) break;
     start = x;
   }
-  std::vector<Dart> r;
-  Dart x = start;
-  for (;;) {
+  std::vector<Idx> r;
+  for (Idx x = start;;) {
     r.push_back(x);
-    const Dart y = m.beta(x, 2);
-    if (m.is_free(y, 3)) break;
-    x = m.beta(y, 3);
+    const Idx y = g.b2(x);
+    if (g.free3(y)) break;
+    x = g.b3(y);
     if (x == start) break;
   }
   return r;
 }
 
-/// Traces a surface straight from the quads already queued, across regular
-/// interior edges, setting `bit` on both sides of each quad.
-void trace_surface(Lcc& m, std::vector<std::uint8_t>& flags, std::vector<Dart>& queue,
-                   std::uint8_t bit) {
-  while (!queue.empty()) {
-    const Dart f = queue.back();
-    queue.pop_back();
-    Dart y = f;
-    for (int i = 0; i < 4; ++i, y = m.beta(y, 1)) {
-      if (!regular_interior(m, y)) continue;
-      const Dart z = m.beta(y, 2, 3, 2);
-      if (flags[side_index(m, z)] & bit) continue;
-      flags[side_index(m, z)] |= bit;
-      flags[side_index(m, m.beta(z, 3))] |= bit;
-      queue.push_back(z);
-    }
-  }
-}
-
-void mark_quad(Lcc& m, std::vector<std::uint8_t>& flags, Dart q, std::uint8_t bit,
-               std::vector<Dart>& queue) {
-  if (flags[side_index(m, q)] & bit) return;
-  flags[side_index(m, q)] |= bit;
-  if (!m.is_free(q, 3)) flags[side_index(m, m.beta(q, 3))] |= bit;
+void mark_quad(const Index_view& g, std::vector<std::uint8_t>& flags, Idx q, std::uint8_t bit,
+               std::vector<Idx>& queue) {
+  if (flags[g.side(q)] & bit) return;
+  flags[g.side(q)] |= bit;
+  if (!g.free3(q)) flags[g.side(g.b3(q))] |= bit;
   queue.push_back(q);
 }
 
+/// Traces a surface straight from the quads already queued, across regular
+/// interior edges, setting `bit` on both sides of each quad.
+void trace_surface(const Index_view& g, std::vector<std::uint8_t>& flags, std::vector<Idx>& queue,
+                   std::uint8_t bit) {
+  while (!queue.empty()) {
+    const Idx f = queue.back();
+    queue.pop_back();
+    Idx y = f;
+    for (int i = 0; i < 4; ++i, y = g.b1(y))
+      if (g.regular_interior(y)) mark_quad(g, flags, g.beta(y, 2, 3, 2), bit, queue);
+  }
+}
+
 /// Flood classes of hexes across quads with none of `stop` bits.
-std::size_t flood(Hex_map& h, const std::vector<std::uint8_t>& flags, std::uint8_t stop,
-                  std::vector<std::uint32_t>& label, std::vector<std::uint32_t>* first = nullptr) {
-  Lcc& m = h.lcc;
-  label.assign(h.number_of_hexes(), unassigned);
+std::size_t flood(const Index_view& g, std::size_t nh, const std::vector<std::uint8_t>& flags,
+                  std::uint8_t stop, std::vector<std::uint32_t>& label,
+                  std::vector<std::uint32_t>* first = nullptr) {
+  label.assign(nh, unassigned);
   std::vector<std::uint32_t> queue;
   std::uint32_t classes = 0;
-  for (std::uint32_t seed = 0; seed < label.size(); ++seed) {
+  for (std::uint32_t seed = 0; seed < nh; ++seed) {
     if (label[seed] != unassigned) continue;
     if (first) first->push_back(seed);
     label[seed] = classes;
@@ -104,9 +158,8 @@ std::size_t flood(Hex_map& h, const std::vector<std::uint8_t>& flags, std::uint8
       const std::uint32_t hex = queue.back();
       queue.pop_back();
       for (int f = 0; f < 6; ++f) {
-        const Dart x = side_dart(m, h.hex_darts[hex], static_cast<Direction>(f));
-        if (flags[side_index(m, x)] & stop) continue;
-        const std::uint32_t n = hex_id(m, m.beta(x, 3));
+        if (flags[6 * hex + f] & stop) continue;
+        const std::uint32_t n = g.hex(g.b3(24 * hex + 4 * f));
         if (label[n] == unassigned) label[n] = classes, queue.push_back(n);
       }
     }
@@ -116,19 +169,19 @@ std::size_t flood(Hex_map& h, const std::vector<std::uint8_t>& flags, std::uint8
 }
 
 struct Walk {
-  Dart end;
+  Idx end;
   int steps = 0;
   bool closed = false;  ///< came back to the start hex
 };
 
 /// Walks from `f` toward `dir` while the side crossed is not special.
-Walk walk(Lcc& m, const std::vector<std::uint8_t>& flags, Dart f, Direction dir, int limit) {
+Walk walk(const Index_view& g, const std::vector<std::uint8_t>& flags, Idx f, Direction dir, int limit) {
   Walk w{f};
-  const std::uint32_t start = hex_id(m, f);
-  while (w.steps <= limit && !flags[side_index(m, side_dart(m, w.end, dir))]) {
-    w.end = neighbour_frame(m, w.end, dir);
+  const std::uint32_t start = g.hex(f);
+  while (w.steps <= limit && !flags[g.side(g.side_dart(w.end, dir))]) {
+    w.end = g.neighbour_frame(w.end, dir);
     ++w.steps;
-    if (hex_id(m, w.end) == start) {
+    if (g.hex(w.end) == start) {
       w.closed = true;
       break;
     }
@@ -136,59 +189,88 @@ Walk walk(Lcc& m, const std::vector<std::uint8_t>& flags, Dart f, Direction dir,
   return w;
 }
 
-/// Tries to read the class of `seed` as an a x b x c grid; fills `block`
-/// and labels its hexes in hex_block.  Returns "" or why not.
-std::string read_block(Lcc& m, const std::vector<std::uint8_t>& flags, Dart seed,
+/// Tries to read the class of `seed` as an a x b x c grid; fills the size
+/// and corner frames (as indices) and labels its hexes in hex_block.
+/// Returns "" or why not.
+std::string read_block(const Index_view& g, const std::vector<std::uint8_t>& flags, Idx seed,
                        std::uint32_t label, const std::vector<std::uint32_t>& hex_class,
                        std::size_t class_size, std::uint32_t block_id,
-                       std::vector<std::uint32_t>& hex_block, Block& block) {
+                       std::vector<std::uint32_t>& hex_block, std::array<int, 3>& size,
+                       std::array<Idx, 8>& corners) {
   const int limit = static_cast<int>(class_size);
-  Dart f = seed;
+  Idx f = seed;
   for (int axis = 0; axis < 3; ++axis) {
-    const Walk w = walk(m, flags, f, negative(axis), limit);
+    const Walk w = walk(g, flags, f, negative(axis), limit);
     if (w.closed || w.steps > limit) return "periodic";
     f = w.end;
   }
   for (int axis = 0; axis < 3; ++axis) {
-    const Walk w = walk(m, flags, f, positive(axis), limit);
+    const Walk w = walk(g, flags, f, positive(axis), limit);
     if (w.closed || w.steps > limit) return "periodic";
-    block.size[axis] = w.steps + 1;
+    size[axis] = w.steps + 1;
   }
-  const auto [a, b, c] = block.size;
+  const auto [a, b, c] = size;
   if (static_cast<std::size_t>(a) * b * c != class_size) return "not a grid";
   std::vector<std::uint32_t> visited;
-  Dart layer = f;
-  for (int k = 0; k < c; ++k, layer = k < c ? neighbour_frame(m, layer, Direction::plus_z) : layer) {
-    Dart row = layer;
-    for (int j = 0; j < b; ++j, row = j < b ? neighbour_frame(m, row, Direction::plus_y) : row) {
-      Dart x = row;
-      for (int i = 0; i < a; ++i, x = i < a ? neighbour_frame(m, x, Direction::plus_x) : x) {
-        const std::uint32_t hx = hex_id(m, x);
-        if (hex_class[hx] != label || hex_block[hx] != unassigned) {
-          for (auto v : visited) hex_block[v] = unassigned;
-          return "not a grid";
-        }
-        const std::array<int, 3> at{i, j, k};
+  auto undo = [&] {
+    for (auto v : visited) hex_block[v] = unassigned;
+    return std::string("not a grid");
+  };
+  Idx layer = f;
+  for (int k = 0; k < c; ++k) {
+    Idx row = layer;
+    for (int j = 0; j < b; ++j) {
+      Idx x = row;
+      for (int i = 0; i < a; ++i) {
+        const std::uint32_t hx = g.hex(x);
+        if (hex_class[hx] != label || hex_block[hx] != unassigned) return undo();
+        const int at[3] = {i, j, k};
         for (int axis = 0; axis < 3; ++axis)
           for (const bool plus : {false, true}) {
-            const bool on_side = plus ? at[axis] == block.size[axis] - 1 : at[axis] == 0;
-            const bool special = flags[side_index(m, side_dart(m, x, plus ? positive(axis) : negative(axis)))];
-            if (on_side != special) {
-              for (auto v : visited) hex_block[v] = unassigned;
-              return "not a grid";
-            }
+            const bool on_side = plus ? at[axis] == size[axis] - 1 : at[axis] == 0;
+            const bool special = flags[g.side(g.side_dart(x, plus ? positive(axis) : negative(axis)))];
+            if (on_side != special) return undo();
           }
         hex_block[hx] = block_id;
         visited.push_back(hx);
         for (int corner = 0; corner < 8; ++corner) {
           const auto cc = corner_coords(corner);
-          if (i == cc[0] * (a - 1) && j == cc[1] * (b - 1) && k == cc[2] * (c - 1))
-            block.corner_frames[corner] = x;
+          if (i == cc[0] * (a - 1) && j == cc[1] * (b - 1) && k == cc[2] * (c - 1)) corners[corner] = x;
         }
+        if (i + 1 < a) x = g.neighbour_frame(x, Direction::plus_x);
       }
+      if (j + 1 < b) row = g.neighbour_frame(row, Direction::plus_y);
     }
+    if (k + 1 < c) layer = g.neighbour_frame(layer, Direction::plus_z);
   }
   return "";
+}
+
+/// The quads (side darts) of the six faces of a block in index form, faces
+/// in hex_faces_outward order, seen from inside the block.
+std::array<std::vector<Idx>, 6> block_side_quads(const Index_view& g, Idx corner0, const std::array<int, 3>& size) {
+  constexpr Direction side_of_face[6] = {Direction::minus_z, Direction::plus_z, Direction::minus_y,
+                                         Direction::plus_y,  Direction::minus_x, Direction::plus_x};
+  constexpr int normal_axis[6] = {2, 2, 1, 1, 0, 0};
+  constexpr int high_side[6] = {0, 1, 0, 1, 0, 1};
+  std::array<std::vector<Idx>, 6> sides;
+  Idx layer = corner0;
+  for (int k = 0; k < size[2]; ++k) {
+    Idx row = layer;
+    for (int j = 0; j < size[1]; ++j) {
+      Idx x = row;
+      for (int i = 0; i < size[0]; ++i) {
+        const int at[3] = {i, j, k};
+        for (int face = 0; face < 6; ++face)
+          if (at[normal_axis[face]] == (high_side[face] ? size[normal_axis[face]] - 1 : 0))
+            sides[face].push_back(g.side_dart(x, side_of_face[face]));
+        if (i + 1 < size[0]) x = g.neighbour_frame(x, Direction::plus_x);
+      }
+      if (j + 1 < size[1]) row = g.neighbour_frame(row, Direction::plus_y);
+    }
+    if (k + 1 < size[2]) layer = g.neighbour_frame(layer, Direction::plus_z);
+  }
+  return sides;
 }
 
 /// The quads of the six faces (hex_faces_outward order) of a block, seen
@@ -223,6 +305,7 @@ void Base_complex::clear() {
   euler = 0;
   error.clear();
   times.clear();
+  h_beta3.clear();
 }
 
 Dart side_dart(Lcc& m, Dart f, Direction dir) {
@@ -259,43 +342,49 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
     t0 = t;
   };
   const std::size_t nh = h.number_of_hexes();
+  bc.h_beta3 = index_beta3(h);
+  const Index_view g{bc.h_beta3};
   bc.quad_flags.assign(6 * nh, 0);
   auto& flags = bc.quad_flags;
-  for (std::uint32_t hex = 0; hex < nh; ++hex)
-    for (int f = 0; f < 6; ++f) {
-      const Dart x = side_dart(m, h.hex_darts[hex], static_cast<Direction>(f));
-      if (m.is_free(x, 3)) flags[side_index(m, x)] |= boundary;
-    }
+  for (Idx x = 0; x < 24 * nh; x += 4)
+    if (g.free3(x)) flags[g.side(x)] |= boundary;
+  lap("index");
   // Separation surfaces: every interior quad at an irregular edge, traced.
-  std::vector<Dart> queue;
+  std::vector<Idx> queue;
   for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
     for (const Dart d : s.graph[*e].darts)
-      for (const Dart x : around_edge(m, d))
-        for (const Dart q : {x, m.beta(x, 2)})
-          if (!m.is_free(q, 3)) mark_quad(m, flags, q, separation, queue);
-  trace_surface(m, flags, queue, separation);
+      for (const Idx x : around_edge(g, Index_view::of(m, d)))
+        for (const Idx q : {x, Index_view::b2(x)})
+          if (!g.free3(q)) mark_quad(g, flags, q, separation, queue);
+  trace_surface(g, flags, queue, separation);
   lap("separation surfaces");
-  bc.components = flood(h, flags, separation | boundary, bc.hex_component);
+  std::vector<std::uint32_t> first, hex_class;
+  bc.components = flood(g, nh, flags, separation | boundary, bc.hex_component, &first);
+  hex_class = bc.hex_component;
   lap("components");
 
   // Blocks, with cuts where a class is periodic.
+  std::vector<std::array<Idx, 8>> corners;
   for (int round = 0;; ++round) {
-    std::vector<std::uint32_t> first, hex_class;
-    const std::size_t classes = flood(h, flags, separation | boundary | cut, hex_class, &first);
-    // (Before any cut this is the component flood again; it also gives each
-    // class's first hex, which the cut rule needs.)
+    if (round > 0) {
+      first.clear();
+      flood(g, nh, flags, separation | boundary | cut, hex_class, &first);
+    }
+    const std::size_t classes = first.size();
     std::vector<std::size_t> class_size(classes, 0);
     for (auto c : hex_class) ++class_size[c];
     bc.hex_block.assign(nh, unassigned);
     bc.blocks.clear();
+    corners.clear();
     std::string failure;
     std::uint32_t failed_class = 0;
     for (std::uint32_t c = 0; c < classes && failure.empty(); ++c) {
       Block block;
+      std::array<Idx, 8> corner{};
       block.component = bc.hex_component[first[c]];
-      failure = read_block(m, flags, h.hex_darts[first[c]], c, hex_class, class_size[c],
-                           static_cast<std::uint32_t>(bc.blocks.size()), bc.hex_block, block);
-      if (failure.empty()) bc.blocks.push_back(block);
+      failure = read_block(g, flags, 24 * first[c], c, hex_class, class_size[c],
+                           static_cast<std::uint32_t>(bc.blocks.size()), bc.hex_block, block.size, corner);
+      if (failure.empty()) bc.blocks.push_back(block), corners.push_back(corner);
       else failed_class = c;
     }
     if (failure.empty()) break;
@@ -305,10 +394,10 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
       return;
     }
     // The cut rule (header): two cuts along the first periodic direction.
-    const Dart f0 = h.hex_darts[first[failed_class]];
+    const Idx f0 = 24 * first[failed_class];
     bool cut_made = false;
     for (int axis = 0; axis < 3 && !cut_made; ++axis) {
-      const Walk w = walk(m, flags, f0, positive(axis), static_cast<int>(class_size[failed_class]));
+      const Walk w = walk(g, flags, f0, positive(axis), static_cast<int>(class_size[failed_class]));
       if (!w.closed) continue;
       const int period = w.steps;
       if (period < 2) {
@@ -316,15 +405,15 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
                    " is periodic with period 1: cannot cut";
         return;
       }
-      Dart x = f0;
+      Idx x = f0;
       for (int step = 0; step < period; ++step) {
         if (step == 0 || step == period / 2) {
-          mark_quad(m, flags, side_dart(m, x, positive(axis)), cut, queue);
+          mark_quad(g, flags, g.side_dart(x, positive(axis)), cut, queue);
           ++bc.cut_surfaces;
         }
-        x = neighbour_frame(m, x, positive(axis));
+        x = g.neighbour_frame(x, positive(axis));
       }
-      trace_surface(m, flags, queue, cut);
+      trace_surface(g, flags, queue, cut);
       cut_made = true;
     }
     if (!cut_made) {
@@ -333,15 +422,17 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
       return;
     }
   }
-
+  for (std::size_t b = 0; b < bc.blocks.size(); ++b)
+    for (int i = 0; i < 8; ++i)
+      bc.blocks[b].corner_frames[i] = dart_at_slot(m, h.hex_darts[corners[b][i] / 24], corners[b][i] % 24);
   lap("blocks");
   // B as a map: block corners are the nodes; blocks glued block face to block face.
   std::unordered_map<std::uint32_t, std::uint32_t> node_of;
   Hex_mesh blocks_mesh;
   std::vector<std::uint32_t> side_owner(6 * nh, unassigned);
-  std::vector<std::array<std::vector<Dart>, 6>> sides(bc.blocks.size());
+  std::vector<std::array<std::vector<Idx>, 6>> sides(bc.blocks.size());
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
-    Hex_vertices corners;
+    Hex_vertices nodes;
     for (int i = 0; i < 8; ++i) {
       const std::uint32_t v = hex_corners(m, bc.blocks[b].corner_frames[i])[i];
       auto [it, fresh] = node_of.try_emplace(v, static_cast<std::uint32_t>(node_of.size()));
@@ -350,12 +441,12 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
         const auto& p = m.point_of_vertex_attribute(h.vertices[v]);
         blocks_mesh.points.push_back({p.x(), p.y(), p.z()});
       }
-      corners[i] = it->second;
+      nodes[i] = it->second;
     }
-    blocks_mesh.hexes.push_back(corners);
-    sides[b] = block_sides(bc, h, b);
+    blocks_mesh.hexes.push_back(nodes);
+    sides[b] = block_side_quads(g, corners[b][0], bc.blocks[b].size);
     for (int f = 0; f < 6; ++f)
-      for (const Dart q : sides[b][f]) side_owner[side_index(m, q)] = 6 * b + f;
+      for (const Idx q : sides[b][f]) side_owner[g.side(q)] = 6 * b + f;
   }
   std::vector<std::uint32_t> opposite(6 * bc.blocks.size(), unassigned);
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b)
@@ -363,7 +454,7 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
       const auto& quads = sides[b][f];
       std::uint32_t other = unassigned;
       for (std::size_t i = 0; i < quads.size(); ++i) {
-        const std::uint32_t o = m.is_free(quads[i], 3) ? unassigned : side_owner[side_index(m, m.beta(quads[i], 3))];
+        const std::uint32_t o = g.free3(quads[i]) ? unassigned : side_owner[g.side(g.b3(quads[i]))];
         if (i == 0) other = o;
         else if (o != other) {
           bc.error = "face " + std::to_string(f) + " of block " + std::to_string(b) +
@@ -455,40 +546,47 @@ std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t 
 namespace hexcmap {
 
 Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
-                                       const Singularity_structure& s) {
+                                       const Singularity_structure& s, const Cell_counts* h_counts) {
   Lcc& m = h.lcc;
   auto fail = [](std::string what) { return Base_complex_report{std::move(what)}; };
   if (!bc.error.empty()) return fail("B1 B map: not built: " + bc.error);
   const Validity_report v = check_validity(bc.map);
   if (!v.ok()) return fail("B1 B map: " + v.to_string());
-  const std::int64_t euler_h = count_cells(h).euler();
+  const std::int64_t euler_h = h_counts ? h_counts->euler() : count_cells(h).euler();
   if (bc.euler != euler_h)
     return fail("B2 Euler characteristic: chi(B) = " + std::to_string(bc.euler) + ", chi(H) = " +
                 std::to_string(euler_h));
   std::vector<std::uint32_t> seen(h.number_of_hexes(), 0);
+  if (bc.h_beta3.size() != 24 * h.number_of_hexes())
+    return fail("B3 block grid: the base-complex was extracted from another mesh");
+  const Index_view g{bc.h_beta3};
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
     const Block& bl = bc.blocks[b];
-    const auto hexes = block_hexes(bc, h, b);
-    if (hexes.size() != static_cast<std::size_t>(bl.size[0]) * bl.size[1] * bl.size[2])
-      return fail("B3 block grid: block " + std::to_string(b) + ": wrong hex count");
-    for (std::size_t i = 0; i < hexes.size(); ++i) {
-      const std::uint32_t hx = hex_id(m, hexes[i]);
-      if (bc.hex_block[hx] != b)
-        return fail("B3 block grid: block " + std::to_string(b) + ": hex " + std::to_string(hx) +
-                    " of its grid is labelled block " + std::to_string(bc.hex_block[hx]));
-      ++seen[hx];
-      const int at[3] = {static_cast<int>(i % bl.size[0]), static_cast<int>(i / bl.size[0] % bl.size[1]),
-                         static_cast<int>(i / bl.size[0] / bl.size[1])};
-      for (int axis = 0; axis < 3; ++axis)
-        for (const bool plus : {false, true}) {
-          const Direction d = static_cast<Direction>(2 * axis + (plus ? 1 : 0));
-          const bool on_side = plus ? at[axis] == bl.size[axis] - 1 : at[axis] == 0;
-          const Dart q = side_dart(m, hexes[i], d);
-          const bool special = bc.quad_flags[6 * std::size_t(m.info(q).hex) + m.info(q).slot / 4] != 0;
-          if (on_side != special)
+    Idx layer = Index_view::of(m, bl.corner_frames[0]);
+    for (int k = 0; k < bl.size[2]; ++k) {
+      Idx row = layer;
+      for (int j = 0; j < bl.size[1]; ++j) {
+        Idx x = row;
+        for (int i = 0; i < bl.size[0]; ++i) {
+          const std::uint32_t hx = g.hex(x);
+          if (bc.hex_block[hx] != b)
             return fail("B3 block grid: block " + std::to_string(b) + ": hex " + std::to_string(hx) +
-                        (special ? " has a separation quad inside the block" : " has an open block side"));
+                        " of its grid is labelled block " + std::to_string(bc.hex_block[hx]));
+          ++seen[hx];
+          const int at[3] = {i, j, k};
+          for (int axis = 0; axis < 3; ++axis)
+            for (const bool plus : {false, true}) {
+              const bool on_side = plus ? at[axis] == bl.size[axis] - 1 : at[axis] == 0;
+              const bool special = bc.quad_flags[g.side(g.side_dart(x, plus ? positive(axis) : negative(axis)))] != 0;
+              if (on_side != special)
+                return fail("B3 block grid: block " + std::to_string(b) + ": hex " + std::to_string(hx) +
+                            (special ? " has a separation quad inside the block" : " has an open block side"));
+            }
+          if (i + 1 < bl.size[0]) x = g.neighbour_frame(x, Direction::plus_x);
         }
+        if (j + 1 < bl.size[1]) row = g.neighbour_frame(row, Direction::plus_y);
+      }
+      if (k + 1 < bl.size[2]) layer = g.neighbour_frame(layer, Direction::plus_z);
     }
   }
   for (std::size_t hx = 0; hx < seen.size(); ++hx)

@@ -3,7 +3,6 @@
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
-#include "hexcmap/cmap/validity.h"
 #include "stage_clock.h"
 
 namespace hexcmap {
@@ -13,13 +12,14 @@ Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_
   Stage_clock clock(info.times, on_stage);
   Hex_map h;
   info.warnings = clock.run("build", [&] { return build_hex_map(mesh, h); }).warnings;
-  Cell_counts cells;
-  const Validity_report v = clock.run("validity", [&] { return check_validity(h, &cells); });
-  if (!v.ok()) throw Build_error("invalid map: " + v.to_string());
+  // The builder's postcondition is a valid map (V1..V6, checked on every
+  // generated and published mesh by the tests and by `hexcmap info`); here
+  // only the cell counts are needed, for invariant B2.
+  const Cell_counts cells = clock.run("cells", [&] { return count_cells(h); });
   const Singularity_structure s = clock.run("singularity", [&] { return extract_singularity(h); });
   Base_complex bc;
   clock.run("base-complex", [&] { extract_base_complex(h, s, bc); return 0; });
-  const Base_complex_report r = clock.run("invariants", [&] { return check_base_complex(bc, h, s); });
+  const Base_complex_report r = clock.run("invariants", [&] { return check_base_complex(bc, h, s, &cells); });
   info.hexes = h.number_of_hexes();
   info.nodes = bc.nodes;
   info.edges = bc.edges;

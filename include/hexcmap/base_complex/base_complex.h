@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "hexcmap/cmap/hex_map.h"
+#include "hexcmap/cmap/topology.h"
 #include "hexcmap/singularity/singularity.h"
 
 namespace hexcmap {
@@ -78,6 +79,9 @@ struct Base_complex {
   /// Empty when B could be built; else why not (then `map` is empty and only
   /// the partition is meaningful).
   std::string error;
+  /// H's beta3 in index form at extraction time (dart = 24 hex + slot),
+  /// the array the extraction and check_base_complex walk on.
+  std::vector<std::uint32_t> h_beta3;
   /// Seconds spent in each stage of the extraction.
   std::vector<std::pair<std::string, double>> times;
 
@@ -116,7 +120,9 @@ struct Base_complex_report {
   std::string failed;  ///< "" or "B3 block grid: block 4: ..."
   bool ok() const { return failed.empty(); }
 };
+/// `h_counts`: H's cell counts if already known (else counted again).
 Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
-                                       const Singularity_structure& s);
+                                       const Singularity_structure& s,
+                                       const Cell_counts* h_counts = nullptr);
 
 }  // namespace hexcmap
