@@ -25,7 +25,7 @@ command -v "$COQC" >/dev/null 2>&1 || fail "coqc not found (install coq)"
 [ -f _CoqProject ] || fail "_CoqProject missing"
 
 # Ordered file list from _CoqProject (lines that name a .v file).
-mapfile -t files < <(grep -E '^[[:space:]]*[^-#[:space:]][^[:space:]]*\.v[[:space:]]*$' _CoqProject | tr -d '[:space:]')
+mapfile -t files < <(grep -E '^[[:space:]]*[^-#[:space:]][^[:space:]]*\.v[[:space:]]*$' _CoqProject | sed -E 's/^[[:space:]]+//; s/[[:space:]]+$//')
 [ "${#files[@]}" -gt 0 ] || fail "_CoqProject lists no .v files"
 
 # Every .v on disk is listed, and every listed file exists.

@@ -140,6 +140,36 @@ TEST_F(Cli, TangledMeshIsNotAnErrorButReportsInvertedHexes) {
   EXPECT_GT(nlohmann::json::parse(r.out)["inverted"].get<int>(), 0);
 }
 
+TEST_F(Cli, BaseComplexJsonAndParaViewOutput) {
+  ASSERT_EQ(run("generate column 5 2 3 -o " + path("c.mesh")).status, 0);
+  const Cli_run r = run("base-complex --json " + path("c.mesh") + " -o " + path("bc.vtk"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["components"], 5);
+  EXPECT_EQ(j["blocks"], 5);
+  EXPECT_EQ(j["nodes"], 22);
+  EXPECT_EQ(j["edges"], 41);
+  EXPECT_EQ(j["faces"], 25);
+  EXPECT_EQ(j["euler"], 1);
+  EXPECT_EQ(j["singular_edges"].get<int>() + j["regular_edges"].get<int>(), 41);
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_TRUE(j["seconds"].contains("base-complex"));
+  std::ifstream f(path("bc.vtk"));
+  std::stringstream s;
+  s << f.rdbuf();
+  EXPECT_NE(s.str().find("SCALARS component"), std::string::npos);
+  EXPECT_NE(s.str().find("SCALARS singular"), std::string::npos);
+  EXPECT_NE(s.str().find("CELL_TYPES " + std::to_string(60 + 41)), std::string::npos);  // hexes + B-edges
+}
+
+TEST_F(Cli, BaseComplexOfATorusReportsCuts) {
+  ASSERT_EQ(run("generate torus 3 1 6 -o " + path("t.vtk")).status, 0);
+  const Cli_run r = run("base-complex " + path("t.vtk"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3 components, 6 blocks (2 cut surfaces added)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("invariants: valid"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("info").status, 2);

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "hexcmap/io/io.h"
+#include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
 
 namespace hexcmap {
@@ -22,21 +23,22 @@ struct Expected {
   std::int64_t euler;
   double sj_min, sj_mean;
   std::map<std::string, std::size_t> histogram;
+  std::size_t components, nodes, edges, faces;  // base-complex
 };
 
 const Expected li2012[] = {
-    {"fandisk/fandisk.mesh", 614, 357, 1, 0.6089, 0.9363, {{"B1", 169}, {"B3", 38}, {"I3", 1}, {"I5", 12}}},
-    {"bone/bone.mesh", 4266, 3396, 1, 0.6199, 0.9302, {{"I3", 372}, {"I5", 24}}},
-    {"rod/rod.mesh", 6679, 5488, -1, 0.6580, 0.9467, {{"B1", 188}, {"B3", 20}, {"I3", 228}, {"I5", 36}}},
-    {"hanger/hanger.mesh", 6633, 4539, -1, 0.5988, 0.9637, {{"B1", 472}, {"B3", 148}, {"I3", 2}, {"I5", 2}}},
-    {"joint/joint.mesh", 21654, 17784, -1, 0.7288, 0.9839, {{"B1", 525}, {"B3", 57}, {"I5", 136}}},
-    {"sculpture/sculpture-A.mesh", 28215, 23936, -1, 0.6885, 0.9614, {{"B1", 576}, {"I3", 16}, {"I5", 48}}},
-    {"sculpture/sculpture-B.mesh", 8169, 6384, -1, 0.0554, 0.8918, {{"B1", 434}, {"B3", 18}, {"I3", 12}, {"I5", 36}}},
-    {"impeller/impeller.mesh", 15248, 11174, 0, 0.1846, 0.9238, {{"B1", 1124}, {"B3", 774}, {"I3", 8}, {"I5", 58}}},
-    {"rockerarm/rockerarm.mesh", 12751, 10600, 0, 0.2086, 0.8662, {{"B1", 28}, {"B3", 16}, {"I3", 651}, {"I5", 211}}},
-    {"fertility/fertility.mesh", 16531, 13584, -3, 0.3511, 0.9109, {{"B1", 122}, {"I3", 913}, {"I5", 227}}},
-    {"double torus/double torus.mesh", 4664, 3695, -1, 0.7174, 0.8912, {{"I3", 484}, {"I5", 28}}},
-    {"ellipsoid/ellipsoid-A.mesh", 2396, 2088, 1, 0.7522, 0.9501, {{"I3", 124}}},
+    {"fandisk/fandisk.mesh", 614, 357, 1, 0.6089, 0.9363, {{"B1", 169}, {"B3", 38}, {"I3", 1}, {"I5", 12}}, 49, 119, 270, 201},
+    {"bone/bone.mesh", 4266, 3396, 1, 0.6199, 0.9302, {{"I3", 372}, {"I5", 24}}, 87, 136, 342, 294},
+    {"rod/rod.mesh", 6679, 5488, -1, 0.6580, 0.9467, {{"B1", 188}, {"B3", 20}, {"I3", 228}, {"I5", 36}}, 66, 120, 302, 247},
+    {"hanger/hanger.mesh", 6633, 4539, -1, 0.5988, 0.9637, {{"B1", 472}, {"B3", 148}, {"I3", 2}, {"I5", 2}}, 50, 108, 264, 205},
+    {"joint/joint.mesh", 21654, 17784, -1, 0.7288, 0.9839, {{"B1", 525}, {"B3", 57}, {"I5", 136}}, 83, 155, 387, 314},
+    {"sculpture/sculpture-A.mesh", 28215, 23936, -1, 0.6885, 0.9614, {{"B1", 576}, {"I3", 16}, {"I5", 48}}, 51, 124, 290, 216},
+    {"sculpture/sculpture-B.mesh", 8169, 6384, -1, 0.0554, 0.8918, {{"B1", 434}, {"B3", 18}, {"I3", 12}, {"I5", 36}}, 69, 172, 398, 294},
+    {"impeller/impeller.mesh", 15248, 11174, 0, 0.1846, 0.9238, {{"B1", 1124}, {"B3", 774}, {"I3", 8}, {"I5", 58}}, 878, 1580, 4006, 3304},
+    {"rockerarm/rockerarm.mesh", 12751, 10600, 0, 0.2086, 0.8662, {{"B1", 28}, {"B3", 16}, {"I3", 651}, {"I5", 211}}, 578, 762, 2083, 1899},
+    {"fertility/fertility.mesh", 16531, 13584, -3, 0.3511, 0.9109, {{"B1", 122}, {"I3", 913}, {"I5", 227}}, 1352, 1764, 4866, 4451},
+    {"double torus/double torus.mesh", 4664, 3695, -1, 0.7174, 0.8912, {{"I3", 484}, {"I5", 28}}, 71, 88, 250, 232},
+    {"ellipsoid/ellipsoid-A.mesh", 2396, 2088, 1, 0.7522, 0.9501, {{"I3", 124}}, 34, 52, 129, 112},
 };
 
 class Li2012 : public ::testing::TestWithParam<Expected> {};
@@ -67,6 +69,26 @@ TEST_P(Li2012, InfoMatchesPublishedNumbers) {
   EXPECT_EQ(round4(info.quality.min_corners), round4(e.sj_min));
   EXPECT_EQ(info.quality.inverted, 0u);
   EXPECT_TRUE(info.warnings.empty());
+}
+
+TEST_P(Li2012, BaseComplexMatchesPublishedNumbers) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const Expected& e = GetParam();
+  const auto path = std::filesystem::path(root) /
+                    "2012 - All-Hex Meshing using Singularity-Restricted Field" / e.file;
+  Hex_mesh mesh = io::read_mesh(path.string());
+  const Base_complex_info b = analyze_base_complex(mesh);
+  EXPECT_TRUE(b.valid) << b.validity;
+  EXPECT_EQ(b.components, e.components);
+  EXPECT_EQ(b.blocks, e.components);  // no cuts needed on these meshes
+  EXPECT_EQ(b.nodes, e.nodes);
+  EXPECT_EQ(b.edges, e.edges);
+  EXPECT_EQ(b.faces, e.faces);
+  EXPECT_EQ(b.euler, e.euler);
+  EXPECT_EQ(static_cast<std::int64_t>(b.nodes) - static_cast<std::int64_t>(b.edges) +
+                static_cast<std::int64_t>(b.faces) - static_cast<std::int64_t>(b.components),
+            e.euler);
 }
 
 INSTANTIATE_TEST_SUITE_P(Table1, Li2012, ::testing::ValuesIn(li2012),
