@@ -254,7 +254,7 @@ Theorem darts_in_one_block :
 Proof.
   intros n boh.
   destruct (div_mod_bijection 24 n ltac:(lia)) as (Hto & Hof).
-  unfold dart_index, dart_hex, dart_slot, in_block, block_of_dart.
+  unfold in_block, block_of_dart, dart_index, dart_hex, dart_slot.
   split; [|split; [|split]].
   - intros d Hd. destruct (Hof d Hd) as (Hh & _ & _).
     split; [exact Hh|split].
