@@ -299,7 +299,8 @@ int main(int argc, char** argv) {
   } catch (const io::Input_error& e) {
     std::cerr << "hexcmap: " << e.what() << "\n";
   } catch (const Build_error& e) {
-    std::cerr << "hexcmap: " << in << ": " << e.what() << "\n";
+    std::cerr << "hexcmap: " << in << ": " << e.what()
+              << " (hex and vertex ids count from 0 in file order)\n";
   } catch (const std::exception& e) {
     std::cerr << "hexcmap: " << e.what() << "\n";
   }
