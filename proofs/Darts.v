@@ -437,7 +437,8 @@ Definition V1 (m : Hex_map) : Prop :=
 Definition V2 (m : Hex_map) : Prop :=
   forall d, d < n_darts m -> ~ is_free (beta1 m) d /\ ~ is_free (beta2 m) d.
 
-(* Builder guard is_sewable<3>, dart level. *)
+(* The precondition of sewing (CGAL is_sewable<3>, dart level); build_hex_map
+   meets it by construction: match_faces pairs each quad slot at most once. *)
 Definition is_sewable3 (m : Hex_map) (x y : dart) : Prop :=
   x < n_darts m /\ y < n_darts m /\ x <> y /\
   is_free (beta3 m) x /\ is_free (beta3 m) y.
