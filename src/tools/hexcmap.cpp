@@ -18,6 +18,7 @@
 #include "hexcmap/io/io.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
+#include "hexcmap/report/sheets_info.h"
 
 namespace {
 
@@ -204,6 +205,41 @@ void write_base_complex_vtk(const std::string& out, const Hex_mesh& mesh, const 
   io::write_vtk(out, mesh, {component, block, singular, valence}, lines);
 }
 
+Json sheets_json(const std::string& path, const Sheets_info& s) {
+  Json j;
+  j["file"] = path;
+  j["hexes"] = s.hexes;
+  j["components"] = s.components;
+  j["alpha"] = s.alpha;
+  j["candidates"] = s.candidates;
+  Json rows = Json::array();
+  for (const auto& r : s.sheets)
+    rows.push_back({{"candidate", r.candidate}, {"reason", r.reason}, {"blocks", r.blocks},
+                    {"b_edges", r.b_edges}, {"A", r.area}, {"T", r.width}, {"N", r.outside},
+                    {"W", r.weight}, {"orientable", r.orientable},
+                    {"self_intersecting", r.self_intersecting}});
+  j["sheets"] = rows;
+  if (!s.error.empty()) j["error"] = s.error;
+  Json times;
+  for (const auto& t : s.times) times[t.stage] = t.seconds;
+  j["seconds"] = times;
+  return j;
+}
+
+void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s) {
+  o << path << ": " << s.sheets.size() << " base-complex sheets, " << s.candidates
+    << " candidates (alpha " << s.alpha << ", " << s.components << " components)\n";
+  if (!s.error.empty()) o << "  no sheets: " << s.error << "\n";
+  o << "  rank  blocks  B-edges      A     T     N         W  status\n";
+  for (std::size_t i = 0; i < s.sheets.size(); ++i) {
+    const auto& r = s.sheets[i];
+    char line[160];
+    std::snprintf(line, sizeof line, "  %4zu  %6zu  %7zu  %5zu  %4zu  %4zu  %8.0f  ", i + 1, r.blocks,
+                  r.b_edges, r.area, r.width, r.outside, r.weight);
+    o << line << (r.candidate ? "candidate" : "not a candidate: " + r.reason) << "\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -226,6 +262,13 @@ int main(int argc, char** argv) {
   base->add_option("-o,--output", out, "also write a VTK file: hexes with component / block, "
                                        "B-edges as lines with singular / valence");
   base->add_flag("--progress", progress, "print each stage on stderr as it starts");
+
+  double alpha = 6.0;
+  auto* sheets = app.add_subcommand("sheets", "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)");
+  sheets->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
+  sheets->add_flag("--json", json, "print JSON instead of text");
+  sheets->add_option("--alpha", alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
+  sheets->add_flag("--progress", progress, "print each stage on stderr as it starts");
 
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", in, "input mesh")->required();
@@ -272,6 +315,15 @@ int main(int argc, char** argv) {
     const Stage_callback announce = [&](const std::string& stage) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
     };
+    if (*sheets) {
+      const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);
+      if (json)
+        std::cout << sheets_json(in, si).dump(2) << "\n";
+      else
+        print_sheets(std::cout, in, si);
+      if (!si.error.empty()) return 1;
+      return 0;
+    }
     if (*base) {
       const Base_complex_info b = analyze_base_complex(l.mesh, announce);
       if (!out.empty()) write_base_complex_vtk(out, l.mesh, b);

@@ -13,6 +13,7 @@
 #include "hexcmap/io/io.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
+#include "hexcmap/report/sheets_info.h"
 
 namespace hexcmap {
 namespace {
@@ -40,6 +41,9 @@ const Expected li2012[] = {
     {"double torus/double torus.mesh", 4664, 3695, -1, 0.7174, 0.8912, {{"I3", 484}, {"I5", 28}}, 71, 88, 250, 232},
     {"ellipsoid/ellipsoid-A.mesh", 2396, 2088, 1, 0.7522, 0.9501, {{"I3", 124}}, 34, 52, 129, 112},
 };
+
+// Test names show the file, not the bytes of Expected.
+void PrintTo(const Expected& e, std::ostream* os) { *os << e.file; }
 
 class Li2012 : public ::testing::TestWithParam<Expected> {};
 
@@ -89,6 +93,32 @@ TEST_P(Li2012, BaseComplexMatchesPublishedNumbers) {
   EXPECT_EQ(static_cast<std::int64_t>(b.nodes) - static_cast<std::int64_t>(b.edges) +
                 static_cast<std::int64_t>(b.faces) - static_cast<std::int64_t>(b.components),
             e.euler);
+}
+
+// Sheets and candidates at start, from the independent implementation's
+// reference trace in ../shared/data/README.md.
+TEST(Li2012Sheets, SheetsAndCandidatesMatchTheReferenceTrace) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  struct Row {
+    const char* file;
+    std::size_t sheets, candidates, first_width;
+  };
+  const Row rows[] = {{"fandisk/fandisk.mesh", 15, 2, 1},     {"bone/bone.mesh", 14, 6, 4},
+                      {"rod/rod.mesh", 14, 2, 1},             {"hanger/hanger.mesh", 16, 1, 3},
+                      {"joint/joint.mesh", 17, 3, 7},         {"sculpture/sculpture-A.mesh", 16, 12, 8}};
+  for (const Row& r : rows) {
+    const auto path = std::filesystem::path(root) /
+                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / r.file;
+    Hex_mesh mesh = io::read_mesh(path.string());
+    const Sheets_info s = analyze_sheets(mesh);
+    EXPECT_TRUE(s.error.empty()) << r.file << ": " << s.error;
+    EXPECT_EQ(s.sheets.size(), r.sheets) << r.file;
+    EXPECT_EQ(s.candidates, r.candidates) << r.file;
+    ASSERT_FALSE(s.sheets.empty());
+    EXPECT_TRUE(s.sheets.front().candidate) << r.file;
+    EXPECT_EQ(s.sheets.front().width, r.first_width) << r.file << ": the greedy first removal";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table1, Li2012, ::testing::ValuesIn(li2012),

@@ -1,0 +1,34 @@
+// hexcmap/report/sheets_info.h -- the `hexcmap sheets` analysis behind a
+// plain interface (no CGAL in this header).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/report/base_complex_info.h"
+
+namespace hexcmap {
+
+struct Sheet_row {
+  std::size_t blocks = 0, b_edges = 0;
+  std::size_t area = 0, width = 0, outside = 0;  ///< A_m, T_m, N_B'
+  double weight = 0;                             ///< W_m
+  bool candidate = false, orientable = true, self_intersecting = false;
+  std::string reason;
+};
+
+struct Sheets_info {
+  std::size_t hexes = 0, components = 0;
+  double alpha = 6;
+  std::vector<Sheet_row> sheets;  ///< ranked: candidates by W, then the others
+  std::size_t candidates = 0;
+  std::string error;              ///< "" or why the base-complex is not usable
+  std::vector<Stage_time> times;
+};
+
+/// Builds H, S and B and lists B's sheets with their candidate status.
+/// \throws Build_error when the mesh is not a manifold hex mesh.
+Sheets_info analyze_sheets(Hex_mesh& mesh, double alpha = 6.0, const Stage_callback& on_stage = {});
+
+}  // namespace hexcmap
