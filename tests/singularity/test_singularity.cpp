@@ -78,8 +78,11 @@ TEST_P(ColumnTest, KnownStructure) {
   if (n != 4) {
     EXPECT_EQ(s.curves_by_type.at("I" + std::to_string(n) + " open"), 1u);
     // The axis curve runs through all layers.
-    for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
-      if (!s.graph[*e].type.boundary) EXPECT_EQ(s.graph[*e].darts.size(), static_cast<std::size_t>(layers));
+    for (auto [e, end] = boost::edges(s.graph); e != end; ++e) {
+      if (!s.graph[*e].type.boundary) {
+        EXPECT_EQ(s.graph[*e].darts.size(), static_cast<std::size_t>(layers));
+      }
+    }
   }
 }
 

@@ -1,0 +1,33 @@
+// The combinatorial alignment loop (greedy order) on given meshes: the
+// candidates removed, their widths, components and hexes after each, and
+// the time.  Compare with the reference trace of ../shared/data/README.md.
+//
+//   bench_collapse MESH ...
+#include <chrono>
+#include <cstdio>
+
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/collapse/collapse.h"
+#include "hexcmap/io/io.h"
+
+int main(int argc, char** argv) {
+  using namespace hexcmap;
+  for (int i = 1; i < argc; ++i) {
+    try {
+      Hex_mesh mesh = io::read_mesh(argv[i]);
+      Hex_map h;
+      build_hex_map(mesh, h);
+      const auto t0 = std::chrono::steady_clock::now();
+      const Removal_trace t = remove_candidates(h, 1000);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%s\n  candidates at start %zu; %zu removals (T:", argv[i], t.candidates_at_start, t.steps.size());
+      for (const auto& s : t.steps) std::printf(" %zu", s.width);
+      std::printf(") -> components %zu -> %zu, hexes %zu -> %zu; %.2f s; stopped: %s\n", t.components_before,
+                  t.components_after, mesh.hexes.size(), h.number_of_hexes(), sec, t.stopped.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_collapse: %s: %s\n", argv[i], e.what());
+      return 1;
+    }
+  }
+  return 0;
+}

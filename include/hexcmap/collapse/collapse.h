@@ -1,0 +1,76 @@
+// hexcmap/collapse/collapse.h -- removing a hex sheet by collapse, as dart
+// operations on H (the baseline of the paper's Fig. 8a).
+//
+// collapse_sheet contracts every edge of the sheet's parallel class
+// (CGAL contract_cell<1>, merging each edge's two vertices), then the side
+// quads that became digons (contract_cell<2>), then the hexes that became
+// pillows (contract_cell<3>, which 3-sews the two quads across each).  The
+// map's tables are then renumbered (hex and vertex ids in order of the
+// survivors' old ids) and the postconditions checked; if one fails, the map
+// is rebuilt from the arrays it had before, so nothing is lost.
+#pragma once
+
+#include <string>
+
+#include "hexcmap/cmap/hex_map.h"
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/sheets/sheets.h"
+
+namespace hexcmap {
+
+/// The arrays of a map: points by vertex id, hexes by hex id in each hex's
+/// frame order.  \pre map valid
+Hex_mesh export_hex_mesh(const Hex_map& map);
+
+/// "" when `sheet` may be collapsed, else why not: it is non-orientable or
+/// self-intersecting; two of its parallel edges share a vertex (the sheet
+/// touches itself); a hex outside the sheet holds both ends of a parallel
+/// edge (it would lose a vertex).
+std::string collapse_refusal(Hex_map& map, const Sheet& sheet);
+inline bool is_collapsible(Hex_map& map, const Sheet& sheet) { return collapse_refusal(map, sheet).empty(); }
+
+struct Collapse_report {
+  bool done = false;
+  std::string reason;        ///< why it was refused or rolled back ("" when done)
+  bool rebuilt = false;      ///< rolled back by rebuilding: Dart handles into the map are stale
+  std::size_t hexes_before = 0, hexes_after = 0;
+  std::size_t vertices_before = 0, vertices_after = 0;
+};
+
+/// Collapses `sheet`.  Merged vertices take the position of the end that is
+/// on a singular curve or the boundary when only one is, else the midpoint.
+/// \post done: map valid (V1..V6), hex count lowered by the sheet's hexes,
+///       Euler characteristic and singularity signature (curves, valences,
+///       kinds, incidences; not lengths) unchanged.  Otherwise the map is as
+///       before (rebuilt from its arrays; Dart handles into it are then stale)
+///       and `reason` says which check failed.
+Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
+
+/// Removes a base-complex sheet of width T by collapsing the T hex sheets it
+/// is made of (the sheets of the T hex edges of one of its B-edges), one
+/// after the other, each checked.  If any one fails, the map is rebuilt as
+/// it was before the first: all or nothing.
+/// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
+Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
+                                            const Base_complex_sheet& bsheet);
+
+/// One step of the greedy loop (§4.1) as recorded by `remove_candidates`.
+struct Removal_step {
+  std::size_t width = 0, hexes_after = 0, components_after = 0;
+  double weight = 0;
+};
+
+struct Removal_trace {
+  std::size_t components_before = 0, components_after = 0, candidates_at_start = 0;
+  std::vector<Removal_step> steps;
+  std::string stopped;  ///< why the loop ended
+};
+
+/// The combinatorial part of the alignment loop: detect and rank candidates,
+/// collapse the top-ranked one (falling back to the next when a collapse is
+/// refused or rolled back), re-extract S and B, repeat until no candidate is
+/// left or `max_removals` are done.  Merged vertices are placed by the rule
+/// of collapse_sheet; no smoothing or untangling is done here.
+Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0);
+
+}  // namespace hexcmap

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include "hexcmap/cmap/topology.h"
+#include "hexcmap/collapse/collapse.h"
+#include "hexcmap/generate/generators.h"
+#include "test_support.h"
+
+namespace hexcmap {
+namespace {
+
+/// The sheet of the hex edge from vertex a to vertex b (test helper).
+Sheet sheet_through(Hex_map& h, std::uint32_t a, std::uint32_t b) {
+  for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d)
+    if (vertex_id(h.lcc, d) == a && vertex_id(h.lcc, h.lcc.beta(d, 1)) == b) return sheet_of(h, d);
+  ADD_FAILURE() << "no edge " << a << "-" << b;
+  return {};
+}
+
+TEST(Collapse, MiddleLayerOfAGridGivesTheSmallerGrid) {
+  Hex_mesh m = generate::grid(3, 3, 3);
+  Hex_map h;
+  build_hex_map(m, h);
+  // Vertical edge (0,0,1)-(0,0,2): ids 16 -> 32; its sheet is the middle z-layer.
+  const Sheet s = sheet_through(h, 16, 32);
+  ASSERT_EQ(s.hexes.size(), 9u);
+  EXPECT_TRUE(is_collapsible(h, s)) << collapse_refusal(h, s);
+  const Collapse_report r = collapse_sheet(h, s);
+  ASSERT_TRUE(r.done) << r.reason;
+  EXPECT_EQ(r.hexes_after, 18u);
+  EXPECT_EQ(r.vertices_after, 48u);
+  EXPECT_VALID_HEX_MAP(h);
+  Hex_mesh smaller = generate::grid(3, 3, 2);
+  Hex_map expected;
+  build_hex_map(smaller, expected);
+  EXPECT_TRUE(h.lcc.is_isomorphic_to(expected.lcc, false, false, false));
+  EXPECT_EQ(count_cells(h).euler(), 1);
+}
+
+TEST(Collapse, BoundaryLayerMergesBoundaryVertices) {
+  Hex_mesh m = generate::grid(2, 2, 3);
+  Hex_map h;
+  build_hex_map(m, h);
+  // Edge (0,0,0)-(0,0,1) = 0 -> 9: the bottom layer.
+  const Sheet s = sheet_through(h, 0, 9);
+  const Collapse_report r = collapse_sheet(h, s);
+  ASSERT_TRUE(r.done) << r.reason;
+  EXPECT_EQ(r.hexes_after, 8u);
+  EXPECT_VALID_HEX_MAP(h);
+  // Merged positions: the centre (1,1,0)-(1,1,1) pair has one end on the
+  // boundary, which wins (z = 0); the other pairs have both ends on the
+  // boundary and meet at the midpoint (z = 0.5).
+  const Hex_mesh after = export_hex_mesh(h);
+  int at_zero = 0, at_half = 0;
+  for (const auto& p : after.points) {
+    at_zero += p[2] == 0.0;
+    at_half += p[2] == 0.5;
+  }
+  EXPECT_EQ(at_zero, 1);
+  EXPECT_EQ(at_half, 8);
+}
+
+TEST(Collapse, RemovingAPillowIsRolledBack) {
+  // The pillow's own sheet carries the singular curves it created: removing
+  // it would change S, so the collapse is undone and says why.
+  Hex_mesh m = generate::grid(4, 4, 4);
+  ASSERT_TRUE(generate::pillow_box(m, {1, 1, 1}, {3, 3, 3}));
+  Hex_map h;
+  build_hex_map(m, h);
+  const Hex_mesh before = export_hex_mesh(h);
+  Sheet pillow;
+  for (const Sheet& s : extract_sheets(h))
+    if (s.hexes.size() == 24u && s.hexes.front() >= 64u) pillow = s;
+  ASSERT_EQ(pillow.hexes.size(), 24u);
+  const Collapse_report r = collapse_sheet(h, pillow);
+  EXPECT_FALSE(r.done);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_VALID_HEX_MAP(h);
+  const Hex_mesh after = export_hex_mesh(h);
+  EXPECT_EQ(after.hexes, before.hexes);
+  EXPECT_EQ(after.points, before.points);
+}
+
+TEST(Collapse, PredicateNamesWhyNot) {
+  Hex_mesh m = generate::grid(2, 2, 2);
+  Hex_map h;
+  build_hex_map(m, h);
+  Sheet s = sheet_through(h, 0, 1);
+  EXPECT_EQ(collapse_refusal(h, s), "");
+  s.orientable = false;
+  EXPECT_EQ(collapse_refusal(h, s), "the sheet is non-orientable");
+  s.orientable = true;
+  s.self_intersecting = true;
+  EXPECT_EQ(collapse_refusal(h, s), "the sheet is self-intersecting");
+}
+
+TEST(Collapse, RemovingTheOnlyHexIsRolledBack) {
+  // Nothing would be left: the Euler characteristic changes, so it is undone.
+  Hex_mesh m = generate::grid(1, 1, 1);
+  Hex_map h;
+  build_hex_map(m, h);
+  const Collapse_report r = collapse_sheet(h, sheet_through(h, 0, 1));
+  EXPECT_FALSE(r.done);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_EQ(h.number_of_hexes(), 1u);
+  EXPECT_VALID_HEX_MAP(h);
+}
+
+}  // namespace
+}  // namespace hexcmap
