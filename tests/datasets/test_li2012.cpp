@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <map>
 
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/validity.h"
+#include "hexcmap/collapse/collapse.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
@@ -118,6 +121,38 @@ TEST(Li2012Sheets, SheetsAndCandidatesMatchTheReferenceTrace) {
     ASSERT_FALSE(s.sheets.empty());
     EXPECT_TRUE(s.sheets.front().candidate) << r.file;
     EXPECT_EQ(s.sheets.front().width, r.first_width) << r.file << ": the greedy first removal";
+  }
+}
+
+// The greedy removal loop by collapse reproduces the reference trace of
+// ../shared/data/README.md: removals (widths), components and hexes after.
+TEST(Li2012Sheets, GreedyCollapseMatchesTheReferenceTrace) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  struct Row {
+    const char* file;
+    std::vector<std::size_t> widths;
+    std::size_t components, hexes;
+  };
+  const Row rows[] = {{"fandisk/fandisk.mesh", {1, 2}, 30, 241},
+                      {"bone/bone.mesh", {4, 5, 1}, 48, 2200},
+                      {"rod/rod.mesh", {1}, 33, 4208},
+                      {"hanger/hanger.mesh", {3}, 41, 4128},
+                      {"joint/joint.mesh", {7}, 63, 16055},
+                      {"sculpture/sculpture-A.mesh", {8, 8, 8, 8, 12, 20}, 18, 7168}};
+  for (const Row& r : rows) {
+    const auto path = std::filesystem::path(root) /
+                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / r.file;
+    Hex_mesh mesh = io::read_mesh(path.string());
+    Hex_map h;
+    build_hex_map(mesh, h);
+    const Removal_trace t = remove_candidates(h, 1000);
+    std::vector<std::size_t> widths;
+    for (const auto& s : t.steps) widths.push_back(s.width);
+    EXPECT_EQ(widths, r.widths) << r.file;
+    EXPECT_EQ(t.components_after, r.components) << r.file;
+    EXPECT_EQ(h.number_of_hexes(), r.hexes) << r.file;
+    EXPECT_TRUE(check_validity(h).ok()) << r.file;
   }
 }
 

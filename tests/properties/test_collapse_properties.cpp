@@ -1,0 +1,63 @@
+// RapidCheck properties of sheet collapse on generated meshes (mirroring
+// the collapse lemma of proofs/): any sequence of collapses that the
+// predicate allows keeps every invariant or is rolled back untouched.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <random>
+
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/topology.h"
+#include "hexcmap/cmap/validity.h"
+#include "hexcmap/collapse/collapse.h"
+#include "hexcmap/generate/generators.h"
+
+namespace hexcmap {
+namespace {
+
+Hex_mesh drawn_mesh() {
+  switch (*rc::gen::inRange(0, 3)) {
+    case 0: {
+      Hex_mesh m = generate::grid(*rc::gen::inRange(2, 5), *rc::gen::inRange(2, 5), *rc::gen::inRange(2, 5));
+      if (*rc::gen::arbitrary<bool>()) generate::pillow_box(m, {0.5, 0.5, 0.5}, {2.5, 2.5, 1.5});
+      return m;
+    }
+    case 1:
+      return generate::singular_column(*rc::gen::element(3, 5, 6), *rc::gen::inRange(1, 3), *rc::gen::inRange(2, 5));
+    default:
+      return generate::singular_torus(*rc::gen::element(3, 5), 2, *rc::gen::inRange(4, 8));
+  }
+}
+
+RC_GTEST_PROP(CollapseProperties, CollapsesKeepInvariantsOrChangeNothing, ()) {
+  Hex_mesh m = drawn_mesh();
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_relabeling(m, rng);
+  generate::random_hex_frames(m, rng);
+  Hex_map h;
+  build_hex_map(m, h);
+  const std::int64_t euler = count_cells(h).euler();
+  const std::string sig = signature(extract_singularity(h), false);
+  const int attempts = *rc::gen::inRange(1, 4);
+  for (int i = 0; i < attempts; ++i) {
+    auto sheets = extract_sheets(h);
+    const std::size_t pick = *rc::gen::inRange<std::size_t>(0, sheets.size());
+    const Hex_mesh before = export_hex_mesh(h);
+    const std::size_t hexes = h.number_of_hexes(), removed = sheets[pick].hexes.size();
+    const Collapse_report r = collapse_sheet(h, sheets[pick]);
+    RC_ASSERT(check_validity(h, nullptr, true).ok());
+    RC_ASSERT(count_cells(h).euler() == euler);
+    RC_ASSERT(signature(extract_singularity(h), false) == sig);
+    if (r.done) {
+      RC_ASSERT(h.number_of_hexes() + removed == hexes);
+    } else {
+      const Hex_mesh after = export_hex_mesh(h);  // untouched
+      RC_ASSERT(after.hexes == before.hexes);
+      RC_ASSERT(after.points == before.points);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hexcmap
