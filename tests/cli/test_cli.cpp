@@ -170,6 +170,26 @@ TEST_F(Cli, BaseComplexOfATorusReportsCuts) {
   EXPECT_NE(r.out.find("invariants: valid"), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, SheetsListsEverySheetWithItsStatus) {
+  ASSERT_EQ(run("generate grid 3 3 3 -o " + path("g.mesh")).status, 0);
+  const Cli_run r = run("sheets --json --alpha 2 " + path("g.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["alpha"], 2.0);
+  EXPECT_EQ(j["candidates"], 0);
+  ASSERT_EQ(j["sheets"].size(), 3u);
+  for (const auto& s : j["sheets"]) {
+    EXPECT_FALSE(s["candidate"].get<bool>());
+    EXPECT_NE(s["reason"].get<std::string>().find("criterion 2"), std::string::npos);
+    EXPECT_EQ(s["A"], 9);
+    EXPECT_EQ(s["T"], 3);
+    EXPECT_EQ(s["N"], 0);
+    EXPECT_EQ(s["W"], 9 + 2 * 9);
+  }
+  const Cli_run text = run("sheets " + path("g.mesh"));
+  EXPECT_NE(text.out.find("3 base-complex sheets, 0 candidates"), std::string::npos) << text.out;
+}
+
 TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("info").status, 2);
