@@ -23,21 +23,14 @@
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/io.h"
+#include "bench_support.h"
 #include "hexcmap/singularity/singularity.h"
 
 using namespace hexcmap;
+using hexcmap::bench::best_of;
 
 namespace {
 
-double best_of(int runs, const std::function<void()>& f) {
-  double best = 1e300;
-  for (int i = 0; i < runs; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
-}
 
 std::size_t resident_bytes() {
   std::ifstream f("/proc/self/statm");

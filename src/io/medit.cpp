@@ -206,14 +206,7 @@ void write_medit(const std::string& path, const Hex_mesh& mesh) {
   out.text("MeshVersionFormatted 2\nDimension 3\nVertices\n");
   out.integer(mesh.points.size());
   out.text("\n");
-  for (const Point3& p : mesh.points) {
-    out.real(p[0]);
-    out.text(" ");
-    out.real(p[1]);
-    out.text(" ");
-    out.real(p[2]);
-    out.text(" 0\n");
-  }
+  out.points(mesh.points, " 0\n");
   out.text("Hexahedra\n");
   out.integer(mesh.hexes.size());
   out.text("\n");

@@ -30,6 +30,17 @@ class Number_writer {
     char b[32];
     buffer_.append(b, std::to_chars(b, b + sizeof b, v).ptr);
   }
+  /// Each point as "x y z", then `end_of_line` (e.g. " 0\n" for a MEDIT ref).
+  void points(const std::vector<Point3>& points, std::string_view end_of_line) {
+    for (const Point3& p : points) {
+      real(p[0]);
+      text(" ");
+      real(p[1]);
+      text(" ");
+      real(p[2]);
+      text(end_of_line);
+    }
+  }
   void flush() {
     file_.write(buffer_);
     buffer_.clear();

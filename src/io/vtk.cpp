@@ -534,14 +534,7 @@ void write_vtk(const std::string& path, const Hex_mesh& mesh,
   out.text("# vtk DataFile Version 3.0\nhexcmap\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
   out.integer(mesh.points.size());
   out.text(" double\n");
-  for (const Point3& p : mesh.points) {
-    out.real(p[0]);
-    out.text(" ");
-    out.real(p[1]);
-    out.text(" ");
-    out.real(p[2]);
-    out.text("\n");
-  }
+  out.points(mesh.points, "\n");
 
   const std::size_t cell_count = mesh.hexes.size() + lines.size();
   std::size_t size = 9 * mesh.hexes.size();

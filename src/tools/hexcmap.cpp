@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -240,6 +241,29 @@ void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s
   }
 }
 
+/// A subcommand reading one mesh, with the options every such command has.
+CLI::App* mesh_command(CLI::App& app, const char* name, const char* what, std::string& in,
+                       bool& json, bool& progress) {
+  auto* c = app.add_subcommand(name, what);
+  c->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
+  c->add_flag("--json", json, "print JSON instead of text");
+  c->add_flag("--progress", progress, "print each stage on stderr as it starts");
+  return c;
+}
+
+/// Prints the JSON or the text of a report; a non-empty `failure` goes to
+/// stderr and makes the exit status 1.
+int report(bool json, const Json& j, const std::function<void(std::ostream&)>& text,
+           const std::string& failure) {
+  if (json)
+    std::cout << j.dump(2) << "\n";
+  else
+    text(std::cout);
+  if (failure.empty()) return 0;
+  std::cerr << "hexcmap: " << failure << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -249,26 +273,22 @@ int main(int argc, char** argv) {
   bool json = false, progress = false;
   std::string in, out;
 
-  auto* info = app.add_subcommand("info", "singularity structure, topology and quality of a hex mesh");
-  info->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
-  info->add_flag("--json", json, "print JSON instead of text");
+  auto* info = mesh_command(app, "info", "singularity structure, topology and quality of a hex mesh",
+                            in, json, progress);
   info->add_option("-o,--output", out, "also write a VTK file: hexes with scaled_jacobian, "
                                        "singular curves as lines with valence");
-  info->add_flag("--progress", progress, "print each stage on stderr as it starts");
 
-  auto* base = app.add_subcommand("base-complex", "the base-complex (§3.2): nodes, edges, faces, components, blocks");
-  base->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
-  base->add_flag("--json", json, "print JSON instead of text");
+  auto* base = mesh_command(app, "base-complex",
+                            "the base-complex (§3.2): nodes, edges, faces, components, blocks", in, json,
+                            progress);
   base->add_option("-o,--output", out, "also write a VTK file: hexes with component / block, "
                                        "B-edges as lines with singular / valence");
-  base->add_flag("--progress", progress, "print each stage on stderr as it starts");
 
   double alpha = 6.0;
-  auto* sheets = app.add_subcommand("sheets", "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)");
-  sheets->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
-  sheets->add_flag("--json", json, "print JSON instead of text");
+  auto* sheets = mesh_command(app, "sheets",
+                              "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)",
+                              in, json, progress);
   sheets->add_option("--alpha", alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
-  sheets->add_flag("--progress", progress, "print each stage on stderr as it starts");
 
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", in, "input mesh")->required();
@@ -317,37 +337,20 @@ int main(int argc, char** argv) {
     };
     if (*sheets) {
       const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);
-      if (json)
-        std::cout << sheets_json(in, si).dump(2) << "\n";
-      else
-        print_sheets(std::cout, in, si);
-      if (!si.error.empty()) return 1;
-      return 0;
+      return report(json, sheets_json(in, si), [&](std::ostream& o) { print_sheets(o, in, si); },
+                    si.error.empty() ? "" : in + ": no base-complex: " + si.error);
     }
     if (*base) {
       const Base_complex_info b = analyze_base_complex(l.mesh, announce);
       if (!out.empty()) write_base_complex_vtk(out, l.mesh, b);
-      if (json)
-        std::cout << base_complex_json(in, l, b).dump(2) << "\n";
-      else
-        print_base_complex(std::cout, in, l, b);
-      if (!b.valid) {
-        std::cerr << "hexcmap: " << in << ": base-complex invariant failed: " << b.validity << "\n";
-        return 1;
-      }
-      return 0;
+      return report(json, base_complex_json(in, l, b),
+                    [&](std::ostream& o) { print_base_complex(o, in, l, b); },
+                    b.valid ? "" : in + ": base-complex invariant failed: " + b.validity);
     }
     const Mesh_info m = analyze_mesh(l.mesh, announce);
     if (!out.empty()) write_info_vtk(out, l.mesh, m);
-    if (json)
-      std::cout << info_json(in, l, m).dump(2) << "\n";
-    else
-      print_info(std::cout, in, l, m);
-    if (!m.valid) {
-      std::cerr << "hexcmap: " << in << ": invalid map: " << m.validity << "\n";
-      return 1;
-    }
-    return 0;
+    return report(json, info_json(in, l, m), [&](std::ostream& o) { print_info(o, in, l, m); },
+                  m.valid ? "" : in + ": invalid map: " + m.validity);
   } catch (const io::Input_error& e) {
     std::cerr << "hexcmap: " << e.what() << "\n";
   } catch (const Build_error& e) {

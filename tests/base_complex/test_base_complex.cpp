@@ -10,18 +10,7 @@
 namespace hexcmap {
 namespace {
 
-/// H, S and B of a mesh, built once.
-struct Complex {
-  Hex_mesh mesh;
-  Hex_map h;
-  Singularity_structure s;
-  Base_complex bc;
-  explicit Complex(Hex_mesh m) : mesh(std::move(m)) {
-    build_hex_map(mesh, h);
-    s = extract_singularity(h);
-    extract_base_complex(h, s, bc);
-  }
-};
+using test::Complex;
 
 #define EXPECT_BASE_COMPLEX_VALID(c)                                  \
   do {                                                                \

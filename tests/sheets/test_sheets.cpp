@@ -59,13 +59,8 @@ TEST(HexSheets, PillowedSheetIsClosedAndOrientable) {
 
 TEST(BaseComplexSheets, GridSheetsAreNoCandidates) {
   // One block: its 3 sheets' B-edges are whole B1 curves (criterion 2).
-  Hex_mesh m = generate::grid(3, 3, 3);
-  Hex_map h;
-  build_hex_map(m, h);
-  const Singularity_structure s = extract_singularity(h);
-  Base_complex bc;
-  extract_base_complex(h, s, bc);
-  const auto sheets = base_complex_sheets(bc, h, s);
+  test::Complex c(generate::grid(3, 3, 3));
+  const auto sheets = base_complex_sheets(c.bc, c.h, c.s);
   ASSERT_EQ(sheets.size(), 3u);
   for (const auto& b : sheets) {
     EXPECT_FALSE(b.candidate);
@@ -79,20 +74,19 @@ TEST(BaseComplexSheets, GridSheetsAreNoCandidates) {
 
 TEST(BaseComplexSheets, RankAndWeights) {
   // A column: the sheets along the axis cross every sector.
-  Hex_mesh m = generate::singular_column(5, 2, 3);
-  Hex_map h;
-  build_hex_map(m, h);
-  const Singularity_structure s = extract_singularity(h);
-  Base_complex bc;
-  extract_base_complex(h, s, bc);
-  const auto sheets = base_complex_sheets(bc, h, s, 2.0);
+  test::Complex c(generate::singular_column(5, 2, 3));
+  const auto sheets = base_complex_sheets(c.bc, c.h, c.s, 2.0);
   ASSERT_FALSE(sheets.empty());
   for (std::size_t i = 0; i < sheets.size(); ++i) {
     const auto& b = sheets[i];
     EXPECT_DOUBLE_EQ(b.weight, double(b.area) + 2.0 * double(b.width * b.width) + double(b.outside));
     EXPECT_EQ(b.candidate, b.reason.empty());
-    if (i > 0 && sheets[i - 1].candidate && b.candidate) EXPECT_LE(sheets[i - 1].weight, b.weight);
-    if (i > 0 && !sheets[i - 1].candidate) EXPECT_FALSE(b.candidate);
+    if (i > 0 && sheets[i - 1].candidate && b.candidate) {
+      EXPECT_LE(sheets[i - 1].weight, b.weight);
+    }
+    if (i > 0 && !sheets[i - 1].candidate) {
+      EXPECT_FALSE(b.candidate);
+    }
   }
   // The layers across the axis hold all 5 blocks: their axis B-edge is the
   // whole I5 curve when there is one layer of blocks.

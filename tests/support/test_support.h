@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/validity.h"
 
@@ -37,5 +38,18 @@ inline std::string build_error(Hex_mesh mesh) {
   }
   return "";
 }
+
+/// H, S and B of a mesh, built once.
+struct Complex {
+  Hex_mesh mesh;
+  Hex_map h;
+  Singularity_structure s;
+  Base_complex bc;
+  explicit Complex(Hex_mesh m) : mesh(std::move(m)) {
+    build_hex_map(mesh, h);
+    s = extract_singularity(h);
+    extract_base_complex(h, s, bc);
+  }
+};
 
 }  // namespace hexcmap::test
