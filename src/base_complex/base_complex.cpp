@@ -545,6 +545,20 @@ std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t 
 
 namespace hexcmap {
 
+std::int64_t mesh_euler_from_boundary(const Base_complex& bc, const Hex_map& h) {
+  // chi(M) = chi(boundary of M) / 2 for a compact 3-manifold; the boundary is
+  // a closed quad surface, so chi(boundary) = V_b - E_b + F_b = V_b - F_b.
+  std::set<std::uint32_t> boundary_vertices;
+  std::int64_t quads = 0;
+  for (std::size_t i = 0; i < bc.quad_flags.size(); ++i) {
+    if (!(bc.quad_flags[i] & boundary)) continue;
+    ++quads;
+    const auto corners = hex_corners(h.lcc, h.hex_darts[i / 6]);
+    for (const int c : hex_faces_outward[i % 6]) boundary_vertices.insert(corners[c]);
+  }
+  return (static_cast<std::int64_t>(boundary_vertices.size()) - quads) / 2;
+}
+
 Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
                                        const Singularity_structure& s, const Cell_counts* h_counts) {
   Lcc& m = h.lcc;
@@ -552,7 +566,7 @@ Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
   if (!bc.error.empty()) return fail("B1 B map: not built: " + bc.error);
   const Validity_report v = check_validity(bc.map);
   if (!v.ok()) return fail("B1 B map: " + v.to_string());
-  const std::int64_t euler_h = h_counts ? h_counts->euler() : count_cells(h).euler();
+  const std::int64_t euler_h = h_counts ? h_counts->euler() : mesh_euler_from_boundary(bc, h);
   if (bc.euler != euler_h)
     return fail("B2 Euler characteristic: chi(B) = " + std::to_string(bc.euler) + ", chi(H) = " +
                 std::to_string(euler_h));

@@ -13,13 +13,12 @@ Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_
   Hex_map h;
   info.warnings = clock.run("build", [&] { return build_hex_map(mesh, h); }).warnings;
   // The builder's postcondition is a valid map (V1..V6, checked on every
-  // generated and published mesh by the tests and by `hexcmap info`); here
-  // only the cell counts are needed, for invariant B2.
-  const Cell_counts cells = clock.run("cells", [&] { return count_cells(h); });
+  // generated and published mesh by the tests and by `hexcmap info`); B2
+  // compares chi(B) with chi(H) taken from H's boundary.
   const Singularity_structure s = clock.run("singularity", [&] { return extract_singularity(h); });
   Base_complex bc;
   clock.run("base-complex", [&] { extract_base_complex(h, s, bc); return 0; });
-  const Base_complex_report r = clock.run("invariants", [&] { return check_base_complex(bc, h, s, &cells); });
+  const Base_complex_report r = clock.run("invariants", [&] { return check_base_complex(bc, h, s); });
   info.hexes = h.number_of_hexes();
   info.nodes = bc.nodes;
   info.edges = bc.edges;
@@ -30,7 +29,7 @@ Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_
   info.singular_edges = bc.singular_edges;
   info.regular_edges = bc.regular_edges;
   info.euler = bc.euler;
-  info.euler_mesh = cells.euler();
+  info.euler_mesh = bc.error.empty() ? mesh_euler_from_boundary(bc, h) : 0;
   info.valid = r.ok();
   info.validity = r.ok() ? "valid" : r.failed;
   info.hex_component = bc.hex_component;

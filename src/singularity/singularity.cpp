@@ -48,13 +48,34 @@ Singularity_structure extract_singularity(Hex_map& map) {
   Lcc& m = map.lcc;
   Singularity_structure s;
   std::vector<Irregular_edge> edges;
-  for (auto it = m.one_dart_per_cell<1>().begin(), end = m.one_dart_per_cell<1>().end();
-       it != end; ++it) {
-    const Edge_valence e = edge_valence(m, it);
+  // Each edge once: walk its <beta2, beta3> ring by hand, marking it, and
+  // count the hexes on the way (no allocation per orbit, unlike CGAL's
+  // one_dart_per_cell).  Every dart ends marked: negating frees the mark.
+  const auto mark = m.get_new_mark();
+  for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it) {
+    if (m.is_marked(it, mark)) continue;
+    Dart start = it;
+    for (Dart x = it; !m.is_free(x, 3);) {
+      x = m.beta(x, 3, 2);
+      if (x == Dart(it)) break;
+      start = x;
+    }
+    Edge_valence e{0, m.is_free(start, 3)};
+    for (Dart x = start;;) {
+      ++e.valence;
+      m.mark(x, mark);
+      const Dart y = m.beta(x, 2);
+      m.mark(y, mark);
+      if (m.is_free(y, 3)) break;
+      x = m.beta(y, 3);
+      if (x == start) break;
+    }
     if (!e.irregular()) continue;
     ++s.histogram[valence_key(e)];
     edges.push_back({it, vertex_id(m, it), vertex_id(m, m.beta(it, 1)), e});
   }
+  m.negate_mark(mark);
+  m.free_mark(mark);
   s.irregular_edges = edges.size();
 
   // Irregular edges at each vertex (few vertices have any: a hash map).

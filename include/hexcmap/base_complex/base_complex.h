@@ -108,7 +108,7 @@ std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t 
 
 /// The invariants, checked in this order; the report names the first that fails.
 ///  B1 the B map is valid (check_validity)
-///  B2 chi(B) = chi(H)
+///  B2 chi(B) = chi(H) (= V - E + F - C of H, or chi(boundary of H) / 2)
 ///  B3 each block's hexes form its a x b x c grid, bounded by separation,
 ///     cut or boundary quads and with none inside
 ///  B4 every hex lies in exactly one block
@@ -120,7 +120,12 @@ struct Base_complex_report {
   std::string failed;  ///< "" or "B3 block grid: block 4: ..."
   bool ok() const { return failed.empty(); }
 };
-/// `h_counts`: H's cell counts if already known (else counted again).
+/// chi(H) from its boundary: chi(boundary) / 2 = (boundary vertices -
+/// boundary quads) / 2 (a compact 3-manifold; its boundary a closed quad
+/// surface).  \pre bc extracted from h
+std::int64_t mesh_euler_from_boundary(const Base_complex& bc, const Hex_map& h);
+
+/// `h_counts`: H's cell counts if known; else B2 uses mesh_euler_from_boundary.
 Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
                                        const Singularity_structure& s,
                                        const Cell_counts* h_counts = nullptr);
