@@ -5,8 +5,9 @@
 #include <set>
 #include <unordered_map>
 
-#include "../cmap/local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 #include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/hex_index.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 
@@ -30,52 +31,12 @@ constexpr std::array<int, 3> corner_coords(int c) {
           c >= 4 ? 1 : 0};
 }
 
-// ---- H as index arrays -------------------------------------------------------
-// The extraction walks millions of darts; it does so on an index copy of H:
-// dart (hex h, slot s) is the integer 24 h + s, beta1 and beta2 are the slot
-// tables of one hexahedron, beta3 is an array.  Nothing else of the map is read.
+using Idx = Hex_index::Idx;
+constexpr Idx no_dart = Hex_index::no_dart;
 
-using Idx = std::uint32_t;
-constexpr Idx no_dart = 0xffffffffu;
-
-/// beta3 of H in index form.
-std::vector<Idx> index_beta3(const Hex_map& h) {
-  const Lcc& m = h.lcc;
-  std::vector<Idx> twin(24 * h.number_of_hexes(), no_dart);
-  for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it)
-    if (!m.is_free(it, 3)) twin[24 * m.info(it).hex + m.info(it).slot] = 24 * m.info(m.beta(it, 3)).hex + m.info(m.beta(it, 3)).slot;
-  return twin;
-}
-
-struct Index_view {
-  const std::vector<Idx>& twin;  // beta3, or no_dart
-
-  static Idx of(const Lcc& m, Dart_const d) { return 24 * m.info(d).hex + m.info(d).slot; }
-  static Idx b1(Idx x) { return x - x % 24 + local_hex::next(x % 24); }
-  static Idx b0(Idx x) { return x - x % 24 + 4 * (x % 24 / 4) + (x % 4 + 3) % 4; }
-  static Idx b2(Idx x) { return x - x % 24 + local_hex::beta2[x % 24]; }
-  Idx b3(Idx x) const { return twin[x]; }
-  bool free3(Idx x) const { return twin[x] == no_dart; }
-  static std::size_t side(Idx x) { return 6 * (x / 24) + x % 24 / 4; }
-  static std::uint32_t hex(Idx x) { return x / 24; }
-
-  /// beta2 beta3 beta2 etc. spelled as in CGAL's beta(d, i, j, ...): left to right.
-  template <class... I>
-  Idx beta(Idx x, I... is) const {
-    for (const int i : {static_cast<int>(is)...})
-      x = i == 0 ? b0(x) : i == 1 ? b1(x) : i == 2 ? b2(x) : b3(x);
-    return x;
-  }
-  bool regular_interior(Idx d) const {
-    int n = 1;
-    for (Idx x = d;;) {
-      const Idx y = b2(x);
-      if (free3(y)) return false;
-      x = b3(y);
-      if (x == d) return n == 4;
-      if (++n > 4) return false;
-    }
-  }
+/// The index forms of side_dart and neighbour_frame (same betas).
+struct Index_view : Hex_index_view {
+  using Hex_index_view::Hex_index_view;
   Idx side_dart(Idx f, Direction d) const {
     switch (d) {
       case Direction::minus_z: return f;
@@ -343,7 +304,7 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
   };
   const std::size_t nh = h.number_of_hexes();
   bc.h_beta3 = index_beta3(h);
-  const Index_view g{bc.h_beta3};
+  const Index_view g(bc.h_beta3);
   bc.quad_flags.assign(6 * nh, 0);
   auto& flags = bc.quad_flags;
   for (Idx x = 0; x < 24 * nh; x += 4)
@@ -353,7 +314,7 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
   std::vector<Idx> queue;
   for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
     for (const Dart d : s.graph[*e].darts)
-      for (const Idx x : around_edge(g, Index_view::of(m, d)))
+      for (const Idx x : around_edge(g, index_of(m, d)))
         for (const Idx q : {x, Index_view::b2(x)})
           if (!g.free3(q)) mark_quad(g, flags, q, separation, queue);
   trace_surface(g, flags, queue, separation);
@@ -573,10 +534,10 @@ Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
   std::vector<std::uint32_t> seen(h.number_of_hexes(), 0);
   if (bc.h_beta3.size() != 24 * h.number_of_hexes())
     return fail("B3 block grid: the base-complex was extracted from another mesh");
-  const Index_view g{bc.h_beta3};
+  const Index_view g(bc.h_beta3);
   for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
     const Block& bl = bc.blocks[b];
-    Idx layer = Index_view::of(m, bl.corner_frames[0]);
+    Idx layer = index_of(m, bl.corner_frames[0]);
     for (int k = 0; k < bl.size[2]; ++k) {
       Idx row = layer;
       for (int j = 0; j < bl.size[1]; ++j) {

@@ -4,7 +4,7 @@
 #include <thread>
 
 #include "face_matching.h"
-#include "local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 
 namespace hexcmap {
 namespace {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "hexcmap/cmap/build.h"
-#include "local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 
 namespace hexcmap::detail {
 namespace {

@@ -1,6 +1,6 @@
 #include "hexcmap/cmap/hex_map.h"
 
-#include "local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 
 namespace hexcmap {
 
@@ -79,5 +79,19 @@ D walk_to_slot(Map& m, D frame, int s) {
 
 Dart dart_at_slot(Lcc& m, Dart frame, int s) { return walk_to_slot(m, frame, s); }
 Dart_const dart_at_slot(const Lcc& m, Dart_const frame, int s) { return walk_to_slot(m, frame, s); }
+
+}  // namespace hexcmap
+
+#include "hexcmap/cmap/hex_index.h"
+
+namespace hexcmap {
+
+std::vector<Hex_index::Idx> index_beta3(const Hex_map& h) {
+  const Lcc& m = h.lcc;
+  std::vector<Hex_index::Idx> twin(24 * h.number_of_hexes(), Hex_index::no_dart);
+  for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it)
+    if (!m.is_free(it, 3)) twin[index_of(m, it)] = index_of(m, m.beta(it, 3));
+  return twin;
+}
 
 }  // namespace hexcmap

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "hexcmap/cmap/topology.h"
-#include "local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 
 namespace hexcmap {
 namespace {

@@ -1,5 +1,7 @@
 #include "hexcmap/singularity/singularity.h"
 
+#include "hexcmap/cmap/hex_index.h"
+
 #include <algorithm>
 #include <sstream>
 #include <unordered_map>
@@ -48,34 +50,33 @@ Singularity_structure extract_singularity(Hex_map& map) {
   Lcc& m = map.lcc;
   Singularity_structure s;
   std::vector<Irregular_edge> edges;
-  // Each edge once: walk its <beta2, beta3> ring by hand, marking it, and
-  // count the hexes on the way (no allocation per orbit, unlike CGAL's
-  // one_dart_per_cell).  Every dart ends marked: negating frees the mark.
-  const auto mark = m.get_new_mark();
-  for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it) {
-    if (m.is_marked(it, mark)) continue;
-    Dart start = it;
-    for (Dart x = it; !m.is_free(x, 3);) {
-      x = m.beta(x, 3, 2);
-      if (x == Dart(it)) break;
+  // Each edge once: walk its <beta2, beta3> ring on the index form of H
+  // (cache-resident), counting the hexes on the way.
+  const std::vector<Hex_index::Idx> beta3 = index_beta3(map);
+  const Hex_index_view g(beta3);
+  std::vector<std::uint8_t> seen(beta3.size(), 0);
+  for (Hex_index::Idx d = 0; d < beta3.size(); ++d) {
+    if (seen[d]) continue;
+    Hex_index::Idx start = d;
+    for (Hex_index::Idx x = d; !g.free3(x);) {
+      x = g.b2(g.b3(x));
+      if (x == d) break;
       start = x;
     }
-    Edge_valence e{0, m.is_free(start, 3)};
-    for (Dart x = start;;) {
+    Edge_valence e{0, g.free3(start)};
+    for (Hex_index::Idx x = start;;) {
       ++e.valence;
-      m.mark(x, mark);
-      const Dart y = m.beta(x, 2);
-      m.mark(y, mark);
-      if (m.is_free(y, 3)) break;
-      x = m.beta(y, 3);
+      seen[x] = seen[g.b2(x)] = 1;
+      const Hex_index::Idx y = g.b2(x);
+      if (g.free3(y)) break;
+      x = g.b3(y);
       if (x == start) break;
     }
     if (!e.irregular()) continue;
     ++s.histogram[valence_key(e)];
+    const Dart it = dart_of(map, d);
     edges.push_back({it, vertex_id(m, it), vertex_id(m, m.beta(it, 1)), e});
   }
-  m.negate_mark(mark);
-  m.free_mark(mark);
   s.irregular_edges = edges.size();
 
   // Irregular edges at each vertex (few vertices have any: a hash map).

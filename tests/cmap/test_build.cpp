@@ -5,7 +5,7 @@
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/generate/generators.h"
-#include "../src/cmap/local_hex.h"
+#include "hexcmap/cmap/local_hex.h"
 #include "test_support.h"
 
 namespace hexcmap {

@@ -114,7 +114,7 @@ std::array<Dart, 8> hex_corner_darts(Lcc& m, Dart d);
 
 /// The dart of slot s (0..23) of the hex of `frame`, read in that frame:
 /// it lies in quad s / 4 of hex_faces_outward and runs between the corners
-/// of io/hex_mesh.h given by the slot (see src/cmap/local_hex.h); slot 0 is
+/// of io/hex_mesh.h given by the slot (see include/hexcmap/cmap/local_hex.h); slot 0 is
 /// `frame` itself.  Built maps label their darts with these slots relative
 /// to the frame dart (Dart_data::slot).
 Dart dart_at_slot(Lcc& m, Dart frame, int s);

@@ -1,5 +1,7 @@
-// Private: the combinatorics of one hexahedron, as static tables shared by
-// the builder, the frame and the validity check.
+// hexcmap/cmap/local_hex.h -- the combinatorics of one hexahedron, as
+// static tables of its 24 dart slots (slot s = 4 f + i: quad f of
+// hex_faces_outward, position i of its beta1 cycle, pointing inwards).
+// Shared by the builder, the frame, the validity check and Hex_index.
 #pragma once
 
 #include <array>
