@@ -2,9 +2,11 @@
 // candidates removed, their widths, components and hexes after each, and
 // the time.  Compare with the reference trace of ../shared/data/README.md.
 //
-//   bench_collapse MESH ...
+//   bench_collapse [--search [BEAM]] MESH ...
 #include <chrono>
+#include <cctype>
 #include <cstdio>
+#include <string>
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/collapse/collapse.h"
@@ -12,13 +14,20 @@
 
 int main(int argc, char** argv) {
   using namespace hexcmap;
+  bool search = false;
+  Search_options options;
   for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--search") {
+      search = true;
+      if (i + 1 < argc && std::isdigit(static_cast<unsigned char>(argv[i + 1][0]))) options.beam_width = std::stoul(argv[++i]);
+      continue;
+    }
     try {
       Hex_mesh mesh = io::read_mesh(argv[i]);
       Hex_map h;
       build_hex_map(mesh, h);
       const auto t0 = std::chrono::steady_clock::now();
-      const Removal_trace t = remove_candidates(h, 1000);
+      const Removal_trace t = search ? search_removals(h, options) : remove_candidates(h, 1000);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%s\n  candidates at start %zu; %zu removals (T:", argv[i], t.candidates_at_start, t.steps.size());
       for (const auto& s : t.steps) std::printf(" %zu", s.width);

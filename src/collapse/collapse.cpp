@@ -74,41 +74,54 @@ void renumber(Hex_map& map, const std::unordered_set<std::uint32_t>& removed) {
 
 }  // namespace
 
-Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
-  Lcc& m = map.lcc;
-  Collapse_report r;
-  r.hexes_before = map.number_of_hexes();
-  r.vertices_before = map.number_of_vertices();
-  r.reason = collapse_refusal(map, sheet);
-  if (!r.reason.empty()) return r;
+namespace {
 
-  // What the postconditions compare, and the arrays to roll back to.
-  Hex_mesh before = export_hex_mesh(map);
-  const Cell_counts counts_before = count_cells(map);
-  const std::string signature_before = signature(extract_singularity(map), false);
-  std::set<std::uint32_t> special;  // vertices on singular curves or the boundary
-  {
-    const Singularity_structure s = extract_singularity(map);
-    for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
-      special.insert(s.graph[*e].vertices.begin(), s.graph[*e].vertices.end());
-    for (auto it = m.darts().begin(); it != m.darts().end(); ++it)
-      if (m.is_free(it, 3)) special.insert(vertex_id(m, it));
-  }
-  // Merged positions, decided before the vertices merge.
-  std::map<std::uint32_t, Point3> positions;  // by old vertex id, both ends
+/// What the postconditions compare, and the arrays to roll back to.  Also
+/// flags the vertices on singular curves or the boundary (Vertex_data), so
+/// that merges can keep them where they are.
+struct Snapshot {
+  Hex_mesh arrays;
+  std::int64_t euler = 0;
+  std::string signature;
+};
+
+Snapshot take_snapshot(Hex_map& map) {
+  Lcc& m = map.lcc;
+  Snapshot snap{export_hex_mesh(map), count_cells(map).euler(), {}};
+  const Singularity_structure s = extract_singularity(map);
+  snap.signature = signature(s, false);
+  for (const Vertex_handle v : map.vertices) m.info_of_attribute<0>(v).flags = 0;
+  for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
+    for (const std::uint32_t v : s.graph[*e].vertices) m.info_of_attribute<0>(map.vertices[v]).flags |= on_singular_curve;
+  for (auto it = m.darts().begin(); it != m.darts().end(); ++it)
+    if (m.is_free(it, 3)) m.info<0>(it).flags |= on_boundary;
+  return snap;
+}
+
+/// Contracts the sheet's edges, digons and pillows and renumbers the map.
+/// \pre collapse_refusal(map, sheet) is empty.  Returns "" or what failed
+/// (the map is then broken: the caller rolls back).
+std::string contract_sheet(Hex_map& map, const Sheet& sheet) {
+  Lcc& m = map.lcc;
+  // Merged positions and flags, decided before the vertices merge, by old id
+  // of both ends: whichever attribute survives the merge carries one of them.
+  struct Merged {
+    Point3 p;
+    std::uint32_t flags;
+  };
+  std::map<std::uint32_t, Merged> merged;
   for (const Dart e : sheet.edges) {
-    const std::uint32_t a = vertex_id(m, e), b = vertex_id(m, m.beta(e, 1));
-    const Point3& pa = before.points[a];
-    const Point3& pb = before.points[b];
-    const bool sa = special.count(a) > 0, sb = special.count(b) > 0;
-    Point3 p = sa && !sb ? pa : sb && !sa ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
-    // Whichever attribute survives the merge carries one of the two old ids.
-    positions[a] = p;
-    positions[b] = p;
+    const Vertex_handle va = m.vertex_attribute(e), vb = m.vertex_attribute(m.beta(e, 1));
+    const auto& a = m.point_of_vertex_attribute(va);
+    const auto& b = m.point_of_vertex_attribute(vb);
+    const std::uint32_t fa = m.info_of_attribute<0>(va).flags, fb = m.info_of_attribute<0>(vb).flags;
+    const bool sa = fa != 0, sb = fb != 0;
+    const Point3 pa{a.x(), a.y(), a.z()}, pb{b.x(), b.y(), b.z()};
+    const Point3 p = sa && !sb ? pa : sb && !sa ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
+    merged[m.info_of_attribute<0>(va).id] = merged[m.info_of_attribute<0>(vb).id] = {p, fa | fb};
   }
   // Darts that survive each stage: per side quad (2-cell) its perpendicular
   // dart; per sheet hex a dart of a cap quad.
-  const std::unordered_set<std::uint32_t> in_sheet(sheet.hexes.begin(), sheet.hexes.end());
   std::vector<Dart> sides, volumes;
   std::unordered_set<const void*> side_seen;
   std::set<std::uint32_t> volume_seen;
@@ -141,69 +154,91 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
   }
   for (const Dart e : sheet.edges) m.contract_cell<1>(e);
   for (const Dart f : sides) {
-    if (!m.is_contractible<2>(f)) {
-      r.reason = "a side quad did not become a digon";
-      break;
-    }
+    if (!m.is_contractible<2>(f)) return "a side quad did not become a digon";
     m.contract_cell<2>(f);
   }
   for (const Dart v : volumes) {
-    if (!r.reason.empty()) break;
-    if (!m.is_contractible<3>(v)) {
-      r.reason = "a sheet hex did not become a pillow";
-      break;
-    }
+    if (!m.is_contractible<3>(v)) return "a sheet hex did not become a pillow";
     m.contract_cell<3>(v);
   }
-  if (r.reason.empty()) {
-    for (auto it = m.vertex_attributes().begin(); it != m.vertex_attributes().end(); ++it)
-      if (const auto p = positions.find(m.info_of_attribute<0>(it).id); p != positions.end())
-        m.point_of_vertex_attribute(it) = Map_point(p->second[0], p->second[1], p->second[2]);
-    renumber(map, in_sheet);
-    const Validity_report v = check_validity(map);
-    const Cell_counts counts_after = v.ok() ? count_cells(map) : Cell_counts{};
-    if (!v.ok()) r.reason = "the map is not valid after the collapse: " + v.to_string();
-    else if (map.number_of_hexes() + sheet.hexes.size() != r.hexes_before)
-      r.reason = "the hex count did not drop by the sheet's hexes";
-    else if (counts_after.euler() != counts_before.euler())
-      r.reason = "the Euler characteristic changed";
-    else if (signature(extract_singularity(map), false) != signature_before)
-      r.reason = "the singularity structure changed";
-  }
+  for (auto it = m.vertex_attributes().begin(); it != m.vertex_attributes().end(); ++it)
+    if (const auto g = merged.find(m.info_of_attribute<0>(it).id); g != merged.end()) {
+      m.point_of_vertex_attribute(it) = Map_point(g->second.p[0], g->second.p[1], g->second.p[2]);
+      m.info_of_attribute<0>(it).flags = g->second.flags;
+    }
+  renumber(map, std::unordered_set<std::uint32_t>(sheet.hexes.begin(), sheet.hexes.end()));
+  return "";
+}
+
+/// The postconditions of a removal of `removed` hexes; "" when they hold.
+std::string check_after(Hex_map& map, const Snapshot& snap, std::size_t removed) {
+  const Validity_report v = check_validity(map);
+  if (!v.ok()) return "the map is not valid after the collapse: " + v.to_string();
+  if (map.number_of_hexes() + removed != snap.arrays.hexes.size())
+    return "the hex count did not drop by the sheet's hexes";
+  if (count_cells(map).euler() != snap.euler) return "the Euler characteristic changed";
+  if (signature(extract_singularity(map), false) != snap.signature) return "the singularity structure changed";
+  return "";
+}
+
+/// Ends a removal: on failure rebuilds the map from the snapshot.
+Collapse_report finish(Hex_map& map, Snapshot& snap, std::string reason, std::size_t vertices_before) {
+  Collapse_report r;
+  r.hexes_before = snap.arrays.hexes.size();
+  r.vertices_before = vertices_before;
+  r.reason = std::move(reason);
   if (!r.reason.empty()) {
-    build_hex_map(before, map);  // roll back: the map as it was
+    build_hex_map(snap.arrays, map);  // roll back: the map as it was
     r.rebuilt = true;
-    r.hexes_after = map.number_of_hexes();
-    r.vertices_after = map.number_of_vertices();
-    return r;
   }
-  r.done = true;
+  r.done = r.reason.empty();
   r.hexes_after = map.number_of_hexes();
   r.vertices_after = map.number_of_vertices();
   return r;
 }
 
+}  // namespace
+
+Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
+  Collapse_report refused;
+  refused.hexes_before = refused.hexes_after = map.number_of_hexes();
+  refused.vertices_before = refused.vertices_after = map.number_of_vertices();
+  refused.reason = collapse_refusal(map, sheet);
+  if (!refused.reason.empty()) return refused;
+  const std::size_t vertices = map.number_of_vertices();
+  Snapshot snap = take_snapshot(map);
+  std::string reason = contract_sheet(map, sheet);
+  if (reason.empty()) reason = check_after(map, snap, sheet.hexes.size());
+  return finish(map, snap, std::move(reason), vertices);
+}
+
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                             const Base_complex_sheet& bsheet) {
-  Collapse_report total;
-  total.hexes_before = h.number_of_hexes();
-  total.vertices_before = h.number_of_vertices();
-  Hex_mesh before = export_hex_mesh(h);
+  const std::size_t vertices = h.number_of_vertices();
   const std::vector<Dart> chain = edge_chain(bc, h, bsheet.sheet.edges.front());
-  for (std::size_t i = 0; i < chain.size(); ++i) {
-    const Collapse_report r = collapse_sheet(h, sheet_of(h, chain[i]));
-    if (!r.done) {
-      total.reason = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(chain.size()) +
-                     ": " + r.reason;
-      total.rebuilt = r.rebuilt || i > 0;
-      if (i > 0) build_hex_map(before, h);  // all or nothing
-      break;
+  Snapshot snap = take_snapshot(h);
+  std::string reason;
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < chain.size() && reason.empty(); ++i) {
+    // The chain's other edges lie in other hex sheets: their darts survive.
+    const Sheet sheet = sheet_of(h, chain[i]);
+    reason = collapse_refusal(h, sheet);
+    if (reason.empty()) reason = contract_sheet(h, sheet);
+    if (!reason.empty()) {
+      reason = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(chain.size()) + ": " + reason;
+      if (i == 0 && reason.find("did not become") == std::string::npos) {
+        // Refused before any change: nothing to roll back.
+        Collapse_report r;
+        r.hexes_before = r.hexes_after = h.number_of_hexes();
+        r.vertices_before = r.vertices_after = vertices;
+        r.reason = reason;
+        return r;
+      }
     }
+    removed += sheet.hexes.size();
   }
-  total.done = total.reason.empty();
-  total.hexes_after = h.number_of_hexes();
-  total.vertices_after = h.number_of_vertices();
-  return total;
+  if (reason.empty()) reason = check_after(h, snap, removed);
+  return finish(h, snap, std::move(reason), vertices);
 }
 
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha) {
@@ -255,6 +290,89 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
     }
   }
   return trace;
+}
+
+namespace {
+
+struct Search_state {
+  Hex_mesh arrays;
+  Removal_trace trace;
+  double weight_sum = 0;
+};
+
+bool better(const Search_state& a, const Search_state& b) {
+  if (a.trace.components_after != b.trace.components_after)
+    return a.trace.components_after < b.trace.components_after;
+  return a.weight_sum < b.weight_sum;
+}
+
+}  // namespace
+
+Removal_trace search_removals(Hex_map& h, const Search_options& o) {
+  const Hex_mesh start = export_hex_mesh(h);
+  // The greedy order first: the search keeps whichever is better.
+  Search_state greedy{{}, remove_candidates(h, o.max_removals, o.alpha), 0};
+  for (const auto& step : greedy.trace.steps) greedy.weight_sum += step.weight;
+  greedy.arrays = export_hex_mesh(h);
+
+  Search_state root{start, {}, 0};
+  {
+    Hex_map m;
+    build_hex_map(root.arrays, m);
+    const Singularity_structure s = extract_singularity(m);
+    Base_complex bc;
+    extract_base_complex(m, s, bc);
+    root.trace.components_before = root.trace.components_after = bc.components;
+    for (const auto& b : base_complex_sheets(bc, m, s, o.alpha)) root.trace.candidates_at_start += b.candidate;
+  }
+  std::vector<Search_state> beam{root};
+  Search_state best = root;
+  std::size_t collapses = 0;
+  while (!beam.empty() && collapses < o.max_collapses) {
+    std::vector<Search_state> children;
+    for (const Search_state& state : beam) {
+      if (state.trace.steps.size() >= o.max_removals) continue;
+      Hex_map m;
+      build_hex_map(const_cast<Hex_mesh&>(state.arrays), m);
+      Singularity_structure s = extract_singularity(m);
+      Base_complex bc;
+      extract_base_complex(m, s, bc);
+      if (!bc.error.empty()) continue;
+      std::size_t candidates = 0;
+      for (const auto& b : base_complex_sheets(bc, m, s, o.alpha)) candidates += b.candidate;
+      for (std::size_t k = 0; k < candidates && collapses < o.max_collapses; ++k) {
+        // Each trial on a fresh copy; candidate k of the same ranking.
+        Hex_map trial;
+        build_hex_map(const_cast<Hex_mesh&>(state.arrays), trial);
+        const Singularity_structure ts = extract_singularity(trial);
+        Base_complex tbc;
+        extract_base_complex(trial, ts, tbc);
+        const auto sheets = base_complex_sheets(tbc, trial, ts, o.alpha);
+        ++collapses;
+        const Collapse_report r = collapse_base_complex_sheet(trial, tbc, sheets[k]);
+        if (!r.done) continue;
+        const Singularity_structure after_s = extract_singularity(trial);
+        Base_complex after;
+        extract_base_complex(trial, after_s, after);
+        if (!after.error.empty()) continue;
+        Search_state child{export_hex_mesh(trial), state.trace, state.weight_sum + sheets[k].weight};
+        child.trace.steps.push_back({sheets[k].width, trial.number_of_hexes(), after.components, sheets[k].weight});
+        child.trace.components_after = after.components;
+        children.push_back(std::move(child));
+      }
+    }
+    std::sort(children.begin(), children.end(), better);
+    if (children.size() > o.beam_width) children.resize(o.beam_width);
+    for (const auto& c : children)
+      if (better(c, best)) best = c;
+    beam = std::move(children);
+  }
+  const bool keep_greedy = !better(best, greedy);  // ties go to greedy
+  Search_state& chosen = keep_greedy ? greedy : best;
+  chosen.trace.stopped = keep_greedy ? "search: greedy order kept (" + greedy.trace.stopped + ")"
+                                            : "search: " + std::to_string(collapses) + " trial collapses";
+  build_hex_map(chosen.arrays, h);
+  return chosen.trace;
 }
 
 }  // namespace hexcmap

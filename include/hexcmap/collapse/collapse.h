@@ -73,4 +73,21 @@ struct Removal_trace {
 /// of collapse_sheet; no smoothing or untangling is done here.
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0);
 
+/// `--order search`: a beam search over removal orders.  From each of the
+/// `beam_width` best states (fewest components, then lowest sum of W) every
+/// candidate is tried (collapsed on a copy, all checks on), the children
+/// ranked the same way, and the best `beam_width` kept; until no state has a
+/// candidate or `max_removals` are done.  The greedy order is run too and
+/// the better of the two results is kept, so the result is never worse than
+/// greedy.  Budget: at most `max_collapses` trial collapses (then the best
+/// state so far is taken); each costs a rebuild and a base-complex
+/// extraction of the current mesh.
+struct Search_options {
+  std::size_t max_removals = 1000;
+  double alpha = 6.0;
+  std::size_t beam_width = 1;
+  std::size_t max_collapses = 400;
+};
+Removal_trace search_removals(Hex_map& h, const Search_options& options);
+
 }  // namespace hexcmap
