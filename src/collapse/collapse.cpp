@@ -178,6 +178,15 @@ std::string check_after(Hex_map& map, const Snapshot& snap, std::size_t removed)
     return "the hex count did not drop by the sheet's hexes";
   if (count_cells(map).euler() != snap.euler) return "the Euler characteristic changed";
   if (signature(extract_singularity(map), false) != snap.signature) return "the singularity structure changed";
+  // A map can be valid and still not be a hex mesh: two quads (or edges)
+  // on the same vertices.  The result must write and read back.
+  try {
+    Hex_mesh arrays = export_hex_mesh(map);
+    Hex_map probe;
+    build_hex_map(arrays, probe);
+  } catch (const Build_error& e) {
+    return std::string("the result is not a hex mesh that can be written: ") + e.what();
+  }
   return "";
 }
 

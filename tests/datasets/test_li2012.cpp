@@ -156,6 +156,24 @@ TEST(Li2012Sheets, GreedyCollapseMatchesTheReferenceTrace) {
   }
 }
 
+// --order search (beam 1): at most the paper's after column for Joint (59)
+// and Sculpture-A (16), and never worse than greedy (63, 18).
+TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const std::pair<const char*, std::size_t> rows[] = {{"joint/joint.mesh", 59}, {"sculpture/sculpture-A.mesh", 16}};
+  for (const auto& [file, paper] : rows) {
+    const auto path = std::filesystem::path(root) /
+                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / file;
+    Hex_mesh mesh = io::read_mesh(path.string());
+    Hex_map h;
+    build_hex_map(mesh, h);
+    const Removal_trace t = search_removals(h, Search_options{});
+    EXPECT_LE(t.components_after, paper) << file;
+    EXPECT_TRUE(check_validity(h).ok()) << file;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Table1, Li2012, ::testing::ValuesIn(li2012),
                          [](const auto& info) {
                            std::string n = std::filesystem::path(info.param.file).stem().string();

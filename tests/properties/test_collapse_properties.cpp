@@ -59,5 +59,33 @@ RC_GTEST_PROP(CollapseProperties, CollapsesKeepInvariantsOrChangeNothing, ()) {
   }
 }
 
+RC_GTEST_PROP(CollapseProperties, RemovalLoopKeepsSingularitiesAndNeverAddsComponents, ()) {
+  // Tori have candidates (the sheets across the cuts of their rings): the
+  // greedy loop and the search keep S, never raise the component count, and
+  // search is never worse than greedy; whatever they leave reads back.
+  Hex_mesh m = generate::singular_torus(*rc::gen::element(3, 5), *rc::gen::inRange(1, 3), *rc::gen::inRange(4, 7));
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_relabeling(m, rng);
+  Hex_map greedy, searched;
+  build_hex_map(m, greedy);
+  build_hex_map(m, searched);
+  const std::string sig = signature(extract_singularity(greedy), false);
+  const Removal_trace g = remove_candidates(greedy, 50);
+  Search_options o;
+  o.max_collapses = 10;
+  const Removal_trace s = search_removals(searched, o);
+  RC_TAG(g.steps.size());
+  RC_ASSERT(g.components_after <= g.components_before);
+  RC_ASSERT(s.components_after <= g.components_after);
+  for (std::size_t i = 1; i < g.steps.size(); ++i) RC_ASSERT(g.steps[i].components_after <= g.steps[i - 1].components_after);
+  for (Hex_map* h : {&greedy, &searched}) {
+    RC_ASSERT(check_validity(*h).ok());
+    RC_ASSERT(signature(extract_singularity(*h), false) == sig);
+    Hex_mesh back = export_hex_mesh(*h);
+    Hex_map again;
+    build_hex_map(back, again);  // throws if it is no hex mesh
+  }
+}
+
 }  // namespace
 }  // namespace hexcmap

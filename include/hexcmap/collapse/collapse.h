@@ -41,7 +41,9 @@ struct Collapse_report {
 /// on a singular curve or the boundary when only one is, else the midpoint.
 /// \post done: map valid (V1..V6), hex count lowered by the sheet's hexes,
 ///       Euler characteristic and singularity signature (curves, valences,
-///       kinds, incidences; not lengths) unchanged.  Otherwise the map is as
+///       kinds, incidences; not lengths) unchanged, and the map is a hex
+///       mesh (export_hex_mesh builds again: no two quads on the same
+///       vertices).  Otherwise the map is as
 ///       before (rebuilt from its arrays; Dart handles into it are then stale)
 ///       and `reason` says which check failed.
 Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
