@@ -10,7 +10,9 @@
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/io/io.h"
+#include "hexcmap/quality/scaled_jacobian.h"
 
 int main(int argc, char** argv) {
   using namespace hexcmap;
@@ -33,6 +35,11 @@ int main(int argc, char** argv) {
       for (const auto& s : t.steps) std::printf(" %zu", s.width);
       std::printf(") -> components %zu -> %zu, hexes %zu -> %zu; %.2f s; stopped: %s\n", t.components_before,
                   t.components_after, mesh.hexes.size(), h.number_of_hexes(), sec, t.stopped.c_str());
+      // Geometry as the collapse leaves it (placement rule only, no smoothing).
+      const Hex_mesh after = export_hex_mesh(h);
+      const Quality_summary q0 = summarize_quality(mesh), q1 = summarize_quality(after);
+      std::printf("  scaled Jacobian min/mean %.4f/%.4f -> %.4f/%.4f, inverted %zu -> %zu, hausdorff ratio %.4f\n",
+                  q0.min, q0.mean, q1.min, q1.mean, q0.inverted, q1.inverted, hausdorff_ratio(after, mesh));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_collapse: %s: %s\n", argv[i], e.what());
       return 1;

@@ -1,0 +1,86 @@
+#include "hexcmap/geometry/boundary_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <list>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include "../cmap/face_matching.h"
+
+namespace hexcmap {
+
+std::vector<std::array<std::uint32_t, 4>> boundary_quads(const Hex_mesh& mesh) {
+  const detail::Face_matching m = detail::match_faces(mesh);
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  quads.reserve(m.boundary_faces);
+  for (std::uint32_t fs = 0; fs < m.opposite.size(); ++fs) {
+    if (m.opposite[fs] != detail::no_face) continue;
+    const auto& h = mesh.hexes[fs / 6];
+    const auto& o = hex_faces_outward[fs % 6];
+    quads.push_back({h[o[0]], h[o[1]], h[o[2]], h[o[3]]});
+  }
+  return quads;
+}
+
+namespace {
+using K = CGAL::Simple_cartesian<double>;
+using Triangle = K::Triangle_3;
+using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle>::const_iterator>;
+using Tree_type = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+K::Point_3 point(const Point3& p) { return {p[0], p[1], p[2]}; }
+}  // namespace
+
+struct Boundary_surface::Tree {
+  std::vector<Triangle> triangles;
+  Tree_type tree;
+};
+
+Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_unique<Tree>()) {
+  const auto quads = boundary_quads(mesh);
+  std::vector<char> used(mesh.points.size(), 0);
+  Point3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& q : quads) {
+    Point3 c{0, 0, 0};
+    for (const auto v : q)
+      for (int k = 0; k < 3; ++k) c[k] += mesh.points[v][k] / 4;
+    samples_.push_back(c);
+    for (int i = 0; i < 4; ++i) {
+      const auto v = q[i];
+      tree_->triangles.emplace_back(point(mesh.points[v]), point(mesh.points[q[(i + 1) % 4]]), point(c));
+      if (!used[v]) {
+        used[v] = 1;
+        samples_.push_back(mesh.points[v]);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mesh.points[v][k]), hi[k] = std::max(hi[k], mesh.points[v][k]);
+      }
+    }
+  }
+  tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+  tree_->tree.accelerate_distance_queries();
+  diagonal_ = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                        (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+Boundary_surface::~Boundary_surface() = default;
+
+Point3 Boundary_surface::closest_point(const Point3& p) const {
+  const K::Point_3 c = tree_->tree.closest_point(point(p));
+  return {c.x(), c.y(), c.z()};
+}
+
+double Boundary_surface::distance(const Point3& p) const {
+  return std::sqrt(tree_->tree.squared_distance(point(p)));
+}
+
+double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
+  const Boundary_surface a(mesh), b(reference);
+  double d = 0;
+  for (const Point3& p : a.samples()) d = std::max(d, b.distance(p));
+  for (const Point3& p : b.samples()) d = std::max(d, a.distance(p));
+  return b.diagonal() > 0 ? d / b.diagonal() : 0;
+}
+
+}  // namespace hexcmap
