@@ -7,7 +7,6 @@ option(HEXCMAP_BUILD_EXAMPLES  "Build the self-checking examples" ON)
 option(HEXCMAP_BUILD_BENCH     "Build the Google Benchmark programs" ON)
 option(HEXCMAP_BUILD_FUZZERS   "Build libFuzzer targets (needs clang)" OFF)
 option(HEXCMAP_SANITIZE        "Build with AddressSanitizer + UBSan" OFF)
-option(HEXCMAP_FULL_CHECKS     "Run the full validity check after every map mutation" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -6,6 +6,3 @@ add_library(hexcmap_cmap
   validity.cpp)
 target_include_directories(hexcmap_cmap PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(hexcmap_cmap PUBLIC CGAL::CGAL hexcmap_io PRIVATE Threads::Threads hexcmap_warnings)
-if(HEXCMAP_FULL_CHECKS)
-  target_compile_definitions(hexcmap_cmap PUBLIC HEXCMAP_FULL_CHECKS=1)
-endif()
