@@ -28,7 +28,6 @@ TEST(Frames, NeighbourFramesFollowTheGrid) {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const Dart f = h.hex_darts[id(i, j, k)];
-        const int at[3] = {i, j, k};
         for (int axis = 0; axis < 3; ++axis)
           for (const int sign : {-1, 1}) {
             const Direction d = static_cast<Direction>(2 * axis + (sign > 0));
@@ -39,7 +38,6 @@ TEST(Frames, NeighbourFramesFollowTheGrid) {
               EXPECT_TRUE(h.lcc.is_free(side, 3));
               continue;
             }
-            (void)at;
             EXPECT_EQ(hex_id(h.lcc, h.lcc.beta(side, 3)), static_cast<std::uint32_t>(id(to[0], to[1], to[2])));
             // Grid hexes share one orientation: the transported frame is the file frame.
             EXPECT_EQ(neighbour_frame(h.lcc, f, d), h.hex_darts[id(to[0], to[1], to[2])]);
