@@ -50,6 +50,19 @@ Loaded load(const std::string& path) {
   return l;
 }
 
+/// The reader's and the analysis's warnings, and the time of each stage.
+void add_warnings_and_times(Json& j, const Loaded& l, const std::vector<std::string>& warnings,
+                            const std::vector<Stage_time>& times) {
+  Json w = Json::array();
+  for (const auto& x : l.read.warnings) w.push_back(x);
+  for (const auto& x : warnings) w.push_back(x);
+  j["warnings"] = w;
+  Json t;
+  t["read"] = l.seconds;
+  for (const auto& x : times) t[x.stage] = x.seconds;
+  j["seconds"] = t;
+}
+
 Json info_json(const std::string& path, const Loaded& l, const Mesh_info& m) {
   Json j;
   j["file"] = path;
@@ -76,14 +89,7 @@ Json info_json(const std::string& path, const Loaded& l, const Mesh_info& m) {
   j["unused_vertices_dropped"] = l.read.unused_vertices_dropped;
   j["skipped_cells"] = l.read.skipped_cells;
   j["relabelled_hexes"] = l.read.relabelled_hexes;
-  Json warnings = Json::array();
-  for (const auto& w : l.read.warnings) warnings.push_back(w);
-  for (const auto& w : m.warnings) warnings.push_back(w);
-  j["warnings"] = warnings;
-  Json times;
-  times["read"] = l.seconds;
-  for (const auto& t : m.times) times[t.stage] = t.seconds;
-  j["seconds"] = times;
+  add_warnings_and_times(j, l, m.warnings, m.times);
   return j;
 }
 
@@ -159,14 +165,7 @@ Json base_complex_json(const std::string& path, const Loaded& l, const Base_comp
   j["euler_mesh"] = b.euler_mesh;
   j["valid"] = b.valid;
   j["validity"] = b.validity;
-  Json warnings = Json::array();
-  for (const auto& w : l.read.warnings) warnings.push_back(w);
-  for (const auto& w : b.warnings) warnings.push_back(w);
-  j["warnings"] = warnings;
-  Json times;
-  times["read"] = l.seconds;
-  for (const auto& t : b.times) times[t.stage] = t.seconds;
-  j["seconds"] = times;
+  add_warnings_and_times(j, l, b.warnings, b.times);
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/generate/generators.h"
+#include "test_support.h"
 
 namespace hexcmap {
 namespace {
@@ -22,15 +23,11 @@ struct Counts {
 
 /// Extracts B, requires every invariant, returns its counts.
 Counts complex_of(Hex_mesh mesh) {
-  Hex_map h;
-  build_hex_map(mesh, h);
-  const Singularity_structure s = extract_singularity(h);
-  Base_complex bc;
-  extract_base_complex(h, s, bc);
-  const Base_complex_report r = check_base_complex(bc, h, s);
-  RC_ASSERT(bc.error.empty());
+  test::Complex c(std::move(mesh));
+  const Base_complex_report r = check_base_complex(c.bc, c.h, c.s);
+  RC_ASSERT(c.bc.error.empty());
   if (!r.ok()) RC_FAIL(r.failed);
-  return {bc.components, bc.blocks.size(), bc.nodes, bc.edges, bc.faces, bc.euler};
+  return {c.bc.components, c.bc.blocks.size(), c.bc.nodes, c.bc.edges, c.bc.faces, c.bc.euler};
 }
 
 Hex_mesh transformed(Hex_mesh m, std::uint64_t seed) {
