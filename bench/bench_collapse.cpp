@@ -11,6 +11,7 @@
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/smooth.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
@@ -40,6 +41,22 @@ int main(int argc, char** argv) {
       const Quality_summary q0 = summarize_quality(mesh), q1 = summarize_quality(after);
       std::printf("  scaled Jacobian min/mean %.4f/%.4f -> %.4f/%.4f, inverted %zu -> %zu, hausdorff ratio %.4f\n",
                   q0.min, q0.mean, q1.min, q1.mean, q0.inverted, q1.inverted, hausdorff_ratio(after, mesh));
+      // Guarded smoothing: boundary vertices on the input's boundary, those
+      // on boundary singular curves (the feature curves here) fixed.
+      Hex_mesh smoothed = after;
+      std::vector<char> fixed(smoothed.points.size(), 0), on_boundary(smoothed.points.size(), 0);
+      for (const auto& q : boundary_quads(smoothed))
+        for (const auto v : q) on_boundary[v] = 1;
+      const Singularity_structure s = extract_singularity(h);
+      for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
+        if (s.graph[*e].type.boundary)
+          for (const auto v : s.graph[*e].vertices) fixed[v] = 1;
+      const Boundary_surface surface(mesh);
+      const auto t1 = std::chrono::steady_clock::now();
+      const Smoothing_report sm = smooth(smoothed, surface, fixed, on_boundary);
+      const double sec1 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      std::printf("  smoothed (%d passes, %.2f s): min/mean %.4f/%.4f, inverted %zu, hausdorff ratio %.4f\n", sm.passes,
+                  sec1, sm.after.min, sm.after.mean, sm.after.inverted, hausdorff_ratio(smoothed, mesh));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_collapse: %s: %s\n", argv[i], e.what());
       return 1;

@@ -19,7 +19,8 @@ add_executable(test_cmap
   base_complex/test_base_complex.cpp
   sheets/test_sheets.cpp
   collapse/test_collapse.cpp
-  geometry/test_boundary_surface.cpp)
+  geometry/test_boundary_surface.cpp
+  geometry/test_smooth.cpp)
 target_include_directories(test_cmap PRIVATE support)
 target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)

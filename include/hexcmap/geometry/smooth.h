@@ -1,0 +1,39 @@
+// hexcmap/geometry/smooth.h -- guarded smoothing of vertex positions after
+// topology changes (a first version of the §5.3 optimization; plain arrays).
+//
+// Each pass visits every free vertex once (Gauss-Seidel) and tries the
+// average of its edge neighbours blended by `step`, and, where one of its
+// hexes is inverted or poor (scaled Jacobian < 0.5), a pattern search of
+// steps of 0.25 and 0.1 times its mean edge length along the axes.  A
+// boundary vertex's trials are projected onto the reference boundary
+// surface.  The best trial is kept if it beats the current position, judged
+// lexicographically on the vertex's hexes: fewer inverted, higher minimum,
+// higher mean scaled Jacobian.  So no pass makes any vertex's neighbourhood
+// worse.  Fixed vertices do not move.
+#pragma once
+
+#include <vector>
+
+#include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/quality/scaled_jacobian.h"
+
+namespace hexcmap {
+
+struct Smoothing_options {
+  int passes = 30;
+  double step = 0.5;
+};
+
+struct Smoothing_report {
+  int passes = 0;
+  std::size_t moves = 0;
+  Quality_summary before, after;
+};
+
+/// \pre fixed.size() == mesh.points.size(); on_boundary likewise (1 = the
+///      vertex is on the mesh boundary and is kept on `surface`)
+Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<char>& fixed,
+                        const std::vector<char>& on_boundary, const Smoothing_options& options = {});
+
+}  // namespace hexcmap

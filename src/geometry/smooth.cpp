@@ -1,0 +1,103 @@
+#include "hexcmap/geometry/smooth.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace hexcmap {
+namespace {
+
+/// The quality of a vertex's hexes, compared lexicographically: fewer
+/// inverted hexes, then a higher minimum, then a higher mean.
+struct Local_quality {
+  std::size_t inverted = 0;
+  double min = 1.0, sum = 0;
+  bool better_than(const Local_quality& o) const {
+    if (inverted != o.inverted) return inverted < o.inverted;
+    if (min > o.min + 1e-9) return true;
+    if (min < o.min - 1e-9) return false;
+    return sum > o.sum + 1e-9;
+  }
+};
+
+Local_quality local_quality(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes) {
+  Local_quality q;
+  for (const std::uint32_t h : hexes) {
+    Hex_points p;
+    for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
+    const double sj = scaled_jacobian(p);
+    q.min = std::min(q.min, sj);
+    q.sum += sj;
+    q.inverted += sj <= 0;
+  }
+  return q;
+}
+
+double length(const Point3& a, const Point3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+}  // namespace
+
+Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<char>& fixed,
+                        const std::vector<char>& on_boundary, const Smoothing_options& o) {
+  Smoothing_report r;
+  r.before = summarize_quality(mesh);
+  const std::size_t nv = mesh.points.size();
+  std::vector<std::vector<std::uint32_t>> hexes_at(nv), neighbours(nv);
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h) {
+    for (const auto v : mesh.hexes[h]) hexes_at[v].push_back(h);
+    for (const auto& e : hex_edges) {
+      neighbours[mesh.hexes[h][e[0]]].push_back(mesh.hexes[h][e[1]]);
+      neighbours[mesh.hexes[h][e[1]]].push_back(mesh.hexes[h][e[0]]);
+    }
+  }
+  for (auto& n : neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  for (; r.passes < o.passes; ++r.passes) {
+    std::size_t moves = 0;
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      if (fixed[v] || neighbours[v].empty()) continue;
+      const Point3 old = mesh.points[v];
+      Point3 avg{0, 0, 0};
+      double edge = 0;
+      for (const auto n : neighbours[v]) {
+        for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
+        edge += length(mesh.points[n], old) / static_cast<double>(neighbours[v].size());
+      }
+      // Trials: the blended average, then a pattern search around the
+      // current point (needed to pull inverted hexes out), best one kept.
+      std::vector<Point3> trials;
+      Point3 blend;
+      for (int k = 0; k < 3; ++k) blend[k] = (1 - o.step) * old[k] + o.step * avg[k];
+      trials.push_back(blend);
+      const Local_quality q_old = local_quality(mesh, hexes_at[v]);
+      if (q_old.inverted > 0 || q_old.min < 0.5)
+        for (const double h : {0.25, 0.1})
+          for (int k = 0; k < 3; ++k)
+            for (const int sgn : {-1, 1}) {
+              Point3 p = old;
+              p[k] += sgn * h * edge;
+              trials.push_back(p);
+            }
+      Local_quality best = q_old;
+      Point3 best_p = old;
+      for (Point3 p : trials) {
+        if (on_boundary[v]) p = surface.closest_point(p);
+        mesh.points[v] = p;
+        const Local_quality q = local_quality(mesh, hexes_at[v]);
+        if (q.better_than(best)) best = q, best_p = p;
+      }
+      mesh.points[v] = best_p;
+      if (best_p != old) ++moves;
+    }
+    r.moves += moves;
+    if (moves == 0) break;
+  }
+  r.after = summarize_quality(mesh);
+  return r;
+}
+
+}  // namespace hexcmap
