@@ -12,6 +12,7 @@
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/smooth.h"
+#include "hexcmap/geometry/untangle.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
@@ -53,6 +54,11 @@ int main(int argc, char** argv) {
           for (const auto v : s.graph[*e].vertices) fixed[v] = 1;
       const Boundary_surface surface(mesh);
       const auto t1 = std::chrono::steady_clock::now();
+      std::vector<char> keep = fixed;  // untangle the interior, boundary held
+      for (std::size_t v = 0; v < keep.size(); ++v) keep[v] |= on_boundary[v];
+      const Untangle_report un = untangle(smoothed, keep);
+      std::printf("  untangled: inverted corners %zu -> %zu (%d outer iterations)\n", un.inverted_corners_before,
+                  un.inverted_corners_after, un.outer_iterations);
       const Smoothing_report sm = smooth(smoothed, surface, fixed, on_boundary);
       const double sec1 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       std::printf("  smoothed (%d passes, %.2f s): min/mean %.4f/%.4f, inverted %zu, hausdorff ratio %.4f\n", sm.passes,

@@ -20,7 +20,8 @@ add_executable(test_cmap
   sheets/test_sheets.cpp
   collapse/test_collapse.cpp
   geometry/test_boundary_surface.cpp
-  geometry/test_smooth.cpp)
+  geometry/test_smooth.cpp
+  geometry/test_untangle.cpp)
 target_include_directories(test_cmap PRIVATE support)
 target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,207 @@
+#include "hexcmap/geometry/untangle.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+namespace hexcmap {
+namespace {
+
+constexpr int corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                         {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+using M3 = std::array<std::array<double, 3>, 3>;  // m[row][col]
+
+double det(const M3& m) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+/// Cofactor matrix: d det / d m.
+M3 cofactor(const M3& m) {
+  M3 c;
+  c[0][0] = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  c[0][1] = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  c[0][2] = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  c[1][0] = m[0][2] * m[2][1] - m[0][1] * m[2][2];
+  c[1][1] = m[0][0] * m[2][2] - m[0][2] * m[2][0];
+  c[1][2] = m[0][1] * m[2][0] - m[0][0] * m[2][1];
+  c[2][0] = m[0][1] * m[1][2] - m[0][2] * m[1][1];
+  c[2][1] = m[0][2] * m[1][0] - m[0][0] * m[1][2];
+  c[2][2] = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+  return c;
+}
+
+struct Problem {
+  const Hex_mesh& mesh;
+  std::vector<double> scale;        // per hex
+  std::vector<std::int64_t> slot;   // vertex -> variable index or -1
+  double eps = 1;
+  static constexpr double theta = 0.5;
+
+  /// Energy and gradient at x (free vertex coordinates).
+  double evaluate(const std::vector<double>& x, std::vector<double>& grad, double* min_det = nullptr) const {
+    std::fill(grad.begin(), grad.end(), 0.0);
+    double e = 0, md = std::numeric_limits<double>::max();
+    auto position = [&](std::uint32_t v, int k) {
+      return slot[v] >= 0 ? x[3 * slot[v] + k] : mesh.points[v][k];
+    };
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+      const auto& hv = mesh.hexes[h];
+      const double s = scale[h];
+      for (int i = 0; i < 8; ++i) {
+        M3 J;
+        for (int c = 0; c < 3; ++c)
+          for (int k = 0; k < 3; ++k)
+            J[k][c] = (position(hv[corner_neighbours[i][c]], k) - position(hv[i], k)) / s;
+        const double D = det(J);
+        md = std::min(md, D);
+        const double root = std::sqrt(eps * eps + D * D);
+        const double chi = (D + root) / 2, dchi = (1 + D / root) / 2;
+        double T = 0;
+        for (const auto& row : J)
+          for (const double v : row) T += v * v;
+        const double c23 = std::pow(chi, -2.0 / 3.0);
+        const double f = T * c23, g = (D * D + 1) / chi;
+        e += (1 - theta) * f + theta * g;
+        // dE/dJ = (1-theta) [2 J chi^(-2/3) - 2/3 T chi^(-5/3) dchi cof] + theta [2D/chi - (D^2+1)/chi^2 dchi] cof
+        const M3 cof = cofactor(J);
+        const double a = (1 - theta) * 2 * c23;
+        const double b = (1 - theta) * (-2.0 / 3.0) * T * c23 / chi * dchi + theta * (2 * D / chi - (D * D + 1) / (chi * chi) * dchi);
+        for (int c = 0; c < 3; ++c) {
+          const std::uint32_t n = hv[corner_neighbours[i][c]];
+          for (int k = 0; k < 3; ++k) {
+            const double d = (a * J[k][c] + b * cof[k][c]) / s;
+            if (slot[n] >= 0) grad[3 * slot[n] + k] += d;
+            if (slot[hv[i]] >= 0) grad[3 * slot[hv[i]] + k] -= d;
+          }
+        }
+      }
+    }
+    if (min_det) *min_det = md;
+    return e;
+  }
+};
+
+/// A short L-BFGS with a backtracking (Armijo) line search.
+void lbfgs(const Problem& p, std::vector<double>& x, int iterations) {
+  const std::size_t n = x.size(), memory = 7;
+  std::vector<double> g(n), g_new(n), d(n), x_new(n);
+  std::deque<std::pair<std::vector<double>, std::vector<double>>> history;  // (s, y)
+  double e = p.evaluate(x, g);
+  for (int it = 0; it < iterations; ++it) {
+    // Two-loop recursion: d = -H g.
+    d = g;
+    std::vector<double> alpha(history.size());
+    for (std::size_t j = history.size(); j-- > 0;) {
+      const auto& [s, y] = history[j];
+      double sy = 0, sd = 0;
+      for (std::size_t i = 0; i < n; ++i) sy += s[i] * y[i], sd += s[i] * d[i];
+      alpha[j] = sd / sy;
+      for (std::size_t i = 0; i < n; ++i) d[i] -= alpha[j] * y[i];
+    }
+    if (!history.empty()) {
+      const auto& [s, y] = history.back();
+      double sy = 0, yy = 0;
+      for (std::size_t i = 0; i < n; ++i) sy += s[i] * y[i], yy += y[i] * y[i];
+      for (auto& v : d) v *= sy / yy;
+    }
+    for (std::size_t j = 0; j < history.size(); ++j) {
+      const auto& [s, y] = history[j];
+      double sy = 0, yd = 0;
+      for (std::size_t i = 0; i < n; ++i) sy += s[i] * y[i], yd += y[i] * d[i];
+      const double beta = yd / sy;
+      for (std::size_t i = 0; i < n; ++i) d[i] += s[i] * (alpha[j] - beta);
+    }
+    for (auto& v : d) v = -v;
+    double slope = 0;
+    for (std::size_t i = 0; i < n; ++i) slope += g[i] * d[i];
+    if (slope >= 0) {  // not a descent direction: steepest descent
+      for (std::size_t i = 0; i < n; ++i) d[i] = -g[i];
+      slope = 0;
+      for (std::size_t i = 0; i < n; ++i) slope -= g[i] * g[i];
+      history.clear();
+    }
+    double step = 1, e_new = 0;
+    bool accepted = false;
+    for (int ls = 0; ls < 30; ++ls, step *= 0.5) {
+      for (std::size_t i = 0; i < n; ++i) x_new[i] = x[i] + step * d[i];
+      e_new = p.evaluate(x_new, g_new);
+      if (std::isfinite(e_new) && e_new <= e + 1e-4 * step * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) break;
+    std::vector<double> s(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) s[i] = x_new[i] - x[i], y[i] = g_new[i] - g[i];
+    double sy = 0;
+    for (std::size_t i = 0; i < n; ++i) sy += s[i] * y[i];
+    if (sy > 1e-16) {
+      history.emplace_back(std::move(s), std::move(y));
+      if (history.size() > memory) history.pop_front();
+    }
+    x.swap(x_new);
+    g.swap(g_new);
+    if (std::abs(e - e_new) < 1e-12 * std::abs(e)) break;
+    e = e_new;
+  }
+}
+
+std::size_t inverted_corners(const Hex_mesh& mesh) {
+  std::size_t n = 0;
+  for (const auto& hv : mesh.hexes)
+    for (int i = 0; i < 8; ++i) {
+      M3 J;
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) J[k][c] = mesh.points[hv[corner_neighbours[i][c]]][k] - mesh.points[hv[i]][k];
+      n += det(J) <= 0;
+    }
+  return n;
+}
+
+}  // namespace
+
+Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o) {
+  Untangle_report r;
+  r.inverted_corners_before = inverted_corners(mesh);
+  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1)};
+  std::int64_t free = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (!fixed[v]) p.slot[v] = free++;
+  if (free == 0) {
+    r.inverted_corners_after = r.inverted_corners_before;
+    return r;
+  }
+  for (const auto& hv : mesh.hexes) {
+    double sum = 0;
+    for (const auto& e : hex_edges) {
+      const auto& a = mesh.points[hv[e[0]]];
+      const auto& b = mesh.points[hv[e[1]]];
+      sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    p.scale.push_back(std::max(sum / 12, 1e-12));
+  }
+  std::vector<double> x(3 * free), g(3 * free);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (p.slot[v] >= 0)
+      for (int k = 0; k < 3; ++k) x[3 * p.slot[v] + k] = mesh.points[v][k];
+  double min_det = 0;
+  p.eps = 1;
+  p.evaluate(x, g, &min_det);
+  for (; r.outer_iterations < o.outer_iterations; ++r.outer_iterations) {
+    // e follows the smallest determinant (Garanzha et al., section 4).
+    p.eps = min_det > 0 ? std::max(1e-6, 0.1 * p.eps) : std::sqrt(1e-8 + 0.04 * min_det * min_det);
+    lbfgs(p, x, o.inner_iterations);
+    p.evaluate(x, g, &min_det);
+    if (min_det > 0.05 && r.outer_iterations >= 2) break;
+  }
+  Hex_mesh& m = mesh;
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    if (p.slot[v] >= 0)
+      for (int k = 0; k < 3; ++k) m.points[v][k] = x[3 * p.slot[v] + k];
+  r.inverted_corners_after = inverted_corners(mesh);
+  return r;
+}
+
+}  // namespace hexcmap
