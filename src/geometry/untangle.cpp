@@ -1,5 +1,7 @@
 #include "hexcmap/geometry/untangle.h"
 
+#include "hexcmap/quality/scaled_jacobian.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,8 +11,6 @@
 namespace hexcmap {
 namespace {
 
-constexpr int corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
-                                         {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
 using M3 = std::array<std::array<double, 3>, 3>;  // m[row][col]
 
 double det(const M3& m) {
@@ -53,7 +53,7 @@ struct Problem {
         M3 J;
         for (int c = 0; c < 3; ++c)
           for (int k = 0; k < 3; ++k)
-            J[k][c] = (position(hv[corner_neighbours[i][c]], k) - position(hv[i], k)) / s;
+            J[k][c] = (position(hv[hex_corner_neighbours[i][c]], k) - position(hv[i], k)) / s;
         const double D = det(J);
         md = std::min(md, D);
         const double root = std::sqrt(eps * eps + D * D);
@@ -69,7 +69,7 @@ struct Problem {
         const double a = (1 - theta) * 2 * c23;
         const double b = (1 - theta) * (-2.0 / 3.0) * T * c23 / chi * dchi + theta * (2 * D / chi - (D * D + 1) / (chi * chi) * dchi);
         for (int c = 0; c < 3; ++c) {
-          const std::uint32_t n = hv[corner_neighbours[i][c]];
+          const std::uint32_t n = hv[hex_corner_neighbours[i][c]];
           for (int k = 0; k < 3; ++k) {
             const double d = (a * J[k][c] + b * cof[k][c]) / s;
             if (slot[n] >= 0) grad[3 * slot[n] + k] += d;
@@ -154,7 +154,7 @@ std::size_t inverted_corners(const Hex_mesh& mesh) {
     for (int i = 0; i < 8; ++i) {
       M3 J;
       for (int c = 0; c < 3; ++c)
-        for (int k = 0; k < 3; ++k) J[k][c] = mesh.points[hv[corner_neighbours[i][c]]][k] - mesh.points[hv[i]][k];
+        for (int k = 0; k < 3; ++k) J[k][c] = mesh.points[hv[hex_corner_neighbours[i][c]]][k] - mesh.points[hv[i]][k];
       n += det(J) <= 0;
     }
   return n;

@@ -14,8 +14,6 @@ double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V cross(V a, V b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 double norm(V a) { return std::sqrt(dot(a, a)); }
 
-constexpr int corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
-                                         {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
 
 /// Normalised triple product, or nullopt-like NaN when a vector vanishes.
 double scaled_triple(V a, V b, V c) {
@@ -25,7 +23,7 @@ double scaled_triple(V a, V b, V c) {
 }
 
 double corner_value(const Hex_points& p, int i) {
-  const auto& n = corner_neighbours[i];
+  const auto& n = hex_corner_neighbours[i];
   return scaled_triple(sub(p[n[0]], p[i]), sub(p[n[1]], p[i]), sub(p[n[2]], p[i]));
 }
 

@@ -26,6 +26,11 @@ namespace hexcmap {
 
 inline constexpr double degenerate_value = -1.0;
 
+/// The three neighbours (a, b, c) of each hex corner, ordered so that the
+/// unit cube's corner Jacobians det[pa-pi, pb-pi, pc-pi] are positive.
+inline constexpr int hex_corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                                    {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+
 using Hex_points = std::array<Point3, 8>;
 
 /// min over the 8 corner values (the paper's first author's code).
