@@ -339,10 +339,10 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   std::size_t collapses = 0;
   while (!beam.empty() && collapses < o.max_collapses) {
     std::vector<Search_state> children;
-    for (const Search_state& state : beam) {
+    for (Search_state& state : beam) {
       if (state.trace.steps.size() >= o.max_removals) continue;
       Hex_map m;
-      build_hex_map(const_cast<Hex_mesh&>(state.arrays), m);
+      build_hex_map(state.arrays, m);
       Singularity_structure s = extract_singularity(m);
       Base_complex bc;
       extract_base_complex(m, s, bc);
@@ -352,7 +352,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
       for (std::size_t k = 0; k < candidates && collapses < o.max_collapses; ++k) {
         // Each trial on a fresh copy; candidate k of the same ranking.
         Hex_map trial;
-        build_hex_map(const_cast<Hex_mesh&>(state.arrays), trial);
+        build_hex_map(state.arrays, trial);
         const Singularity_structure ts = extract_singularity(trial);
         Base_complex tbc;
         extract_base_complex(trial, ts, tbc);

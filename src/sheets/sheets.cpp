@@ -101,9 +101,9 @@ std::vector<Sheet> extract_sheets(Hex_map& map) {
 
 namespace hexcmap {
 
-std::vector<Base_complex_sheet> base_complex_sheets(const Base_complex& bc, Hex_map& h,
+std::vector<Base_complex_sheet> base_complex_sheets(Base_complex& bc, Hex_map& h,
                                                     const Singularity_structure& s, double alpha) {
-  Hex_map& b = const_cast<Hex_map&>(bc.map);  // walks only; marks are restored
+  Hex_map& b = bc.map;  // walked with a mark, which is freed again
   Lcc& bm = b.lcc;
   // Singular curves by hex edge, and the vertices on them.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> curve_length;

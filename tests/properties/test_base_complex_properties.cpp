@@ -30,13 +30,7 @@ Counts complex_of(Hex_mesh mesh) {
   return {c.bc.components, c.bc.blocks.size(), c.bc.nodes, c.bc.edges, c.bc.faces, c.bc.euler};
 }
 
-Hex_mesh transformed(Hex_mesh m, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  generate::random_rigid_transform(m, rng);
-  generate::random_relabeling(m, rng);
-  generate::random_hex_frames(m, rng);
-  return m;
-}
+using test::transformed;
 
 RC_GTEST_PROP(BaseComplexProperties, GridIsOneComponent, ()) {
   const Hex_mesh g = generate::grid(*rc::gen::inRange(1, 6), *rc::gen::inRange(1, 6), *rc::gen::inRange(1, 6));

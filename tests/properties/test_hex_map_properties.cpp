@@ -61,13 +61,7 @@ Drawn draw_mesh() {
   return d;
 }
 
-Hex_mesh transformed(Hex_mesh m, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  generate::random_rigid_transform(m, rng);
-  generate::random_relabeling(m, rng);
-  generate::random_hex_frames(m, rng);
-  return m;
-}
+using test::transformed;
 
 struct Invariants {
   std::map<std::string, std::size_t> histogram;

@@ -8,6 +8,9 @@
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/validity.h"
+#include "hexcmap/generate/generators.h"
+
+#include <random>
 
 namespace hexcmap::test {
 
@@ -37,6 +40,16 @@ inline std::string build_error(Hex_mesh mesh) {
     return e.what();
   }
   return "";
+}
+
+/// A random rigid motion, vertex and hex renumbering, and hex frame
+/// rotation of `m`, from `seed`.
+inline Hex_mesh transformed(Hex_mesh m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  generate::random_hex_frames(m, rng);
+  return m;
 }
 
 /// H, S and B of a mesh, built once.

@@ -59,7 +59,7 @@ struct Base_complex_sheet {
 /// and the sheet is orientable and not self-intersecting) and weight.
 /// Sorted by rank: candidates first, by increasing W, then the others.
 /// \pre bc extracted from h with s, and valid
-std::vector<Base_complex_sheet> base_complex_sheets(const Base_complex& bc, Hex_map& h,
+std::vector<Base_complex_sheet> base_complex_sheets(Base_complex& bc, Hex_map& h,
                                                     const Singularity_structure& s,
                                                     double alpha = 6.0);
 
