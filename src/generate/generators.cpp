@@ -209,6 +209,20 @@ bool pillow_box(Hex_mesh& mesh, const Point3& lo, const Point3& hi, double shrin
   return true;
 }
 
+Hex_mesh offset_pillow_pair(int w, int h, int offset) {
+  if (w < 1 || h < 1 || offset < 0)
+    throw std::invalid_argument("offset_pillow_pair: needs w >= 1, h >= 1, offset >= 0");
+  Hex_mesh m = grid(2 * w + 3, w + 2, h + offset + 2);
+  // Boxes select hexes by centroid (at half-integers); 0.1 keeps clear of
+  // the pillow hexes of the first box when selecting the second.
+  const double e = 0.1;
+  const bool a = pillow_box(m, {1 + e, 1 + e, 1 + e}, {w + 1 - e, w + 1 - e, h + 1 - e});
+  const bool b = pillow_box(m, {w + 2 + e, 1 + e, 1 + offset + e},
+                            {2 * w + 2 - e, w + 1 - e, h + 1 + offset - e});
+  if (!a || !b) throw std::logic_error("offset_pillow_pair: a box was not pillowed");
+  return m;
+}
+
 void rigid_transform(Hex_mesh& mesh, const std::array<std::array<double, 3>, 3>& r,
                      const Point3& t) {
   for (auto& p : mesh.points) {

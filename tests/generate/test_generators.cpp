@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include "hexcmap/cmap/topology.h"
+#include "hexcmap/collapse/collapse.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "test_support.h"
@@ -68,6 +73,37 @@ TEST(Generators, NonManifoldInterfaceIsRefused) {
   EXPECT_FALSE(generate::pillow_box(m, {-5, -0.3, -5}, {5, 0.3, 5}));
   EXPECT_EQ(m.hexes, before.hexes);
   EXPECT_EQ(m.points, before.points);
+}
+
+TEST(Generators, OffsetPillowPairHasItsStatedCounts) {
+  // w = 2, h = 4: the cases offset 0 (aligned), 0 < offset < h, = h, > h.
+  const std::pair<int, std::size_t> cases[] = {{0, 57}, {1, 95}, {2, 95}, {4, 72}, {5, 87}};
+  for (const auto& [k, components] : cases) {
+    test::Complex c(generate::offset_pillow_pair(2, 4, k));
+    const std::size_t cells = 7u * 4u * static_cast<std::size_t>(k + 6);
+    EXPECT_EQ(c.mesh.hexes.size(), cells + 2u * (8u + 32u)) << k;
+    EXPECT_EQ(c.mesh.points.size(), 8u * 5u * static_cast<std::size_t>(k + 7) + 2u * (9u * 5u - 3u)) << k;
+    EXPECT_VALID_HEX_MAP(c.h);
+    EXPECT_EQ(count_cells(c.h).euler(), 1) << k;
+    EXPECT_GT(summarize_quality(c.mesh).min, 0.0) << k;
+    const std::map<std::string, std::size_t> curves = {{"B1 open", 12}, {"I3 open", 40}, {"I5 open", 24}};
+    EXPECT_EQ(c.s.curves_by_type, curves) << k;
+    EXPECT_EQ(c.s.singular_nodes, 8u + 32u) << k;
+    EXPECT_EQ(c.bc.components, components) << k;
+    EXPECT_TRUE(check_base_complex(c.bc, c.h, c.s).ok()) << k;
+  }
+  // The aligned mesh is where the greedy loop stops (57 is its minimum);
+  // with offset < h < 2 offset it stops early, at 72 (B's bottom on A's top).
+  for (const auto& [k, h, after] : {std::tuple{0, 4, 57u}, std::tuple{2, 3, 72u}}) {
+    Hex_mesh m = generate::offset_pillow_pair(2, h, k);
+    Hex_map map;
+    ASSERT_TRUE(test::builds(m, map));
+    const Removal_trace t = remove_candidates(map, 1000);
+    EXPECT_EQ(t.components_after, std::size_t{after}) << k << " " << h;
+    EXPECT_EQ(t.steps.size(), k == 0 ? 0u : 1u) << k << " " << h;
+  }
+  EXPECT_THROW(generate::offset_pillow_pair(0, 1, 0), std::invalid_argument);
+  EXPECT_THROW(generate::offset_pillow_pair(1, 1, -1), std::invalid_argument);
 }
 
 TEST(Generators, RandomTransformsKeepQualityAndRelabelingKeepsCounts) {

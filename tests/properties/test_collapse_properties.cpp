@@ -5,13 +5,16 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <filesystem>
 #include <random>
+#include <string>
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/io/vtk.h"
 
 namespace hexcmap {
 namespace {
@@ -85,6 +88,42 @@ RC_GTEST_PROP(CollapseProperties, RemovalLoopKeepsSingularitiesAndNeverAddsCompo
     Hex_map again;
     build_hex_map(back, again);  // throws if it is no hex mesh
   }
+}
+
+RC_GTEST_PROP(CollapseProperties, GreedyRemovalAlignsAnOffsetPillowPair, ()) {
+  // Two pillowed boxes, one raised by k layers (95 components): the greedy
+  // loop removes the two k-layer slabs and stops at the aligned minimum, 57
+  // (see offset_pillow_pair; h > 2k so the slabs rank before the overlap).
+  const int k = *rc::gen::inRange(1, 4);
+  const int w = *rc::gen::inRange(1, 4);
+  const int h = *rc::gen::inRange(2 * k + 1, 2 * k + 3);
+  Hex_mesh m = generate::offset_pillow_pair(w, h, k);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  generate::random_hex_frames(m, rng);
+  const auto dump_on_failure = [&m](bool ok) {
+    if (ok) return true;
+    const std::string path = (std::filesystem::temp_directory_path() / "hexcmap_offset_pillow_pair.vtk").string();
+    io::write_vtk(path, m);
+    RC_LOG() << "counterexample written to " << path << "\n";
+    return false;
+  };
+  Hex_map hm;
+  build_hex_map(m, hm);
+  const std::string sig = signature(extract_singularity(hm), false);
+  const Hex_mesh before = export_hex_mesh(hm);
+  const Removal_trace none = remove_candidates(hm, 0);  // no removal allowed: nothing changes
+  const Hex_mesh after_none = export_hex_mesh(hm);
+  RC_ASSERT(dump_on_failure(none.steps.empty() && after_none.hexes == before.hexes &&
+                            after_none.points == before.points));
+  const Removal_trace t = remove_candidates(hm, 1000);
+  RC_TAG("w=" + std::to_string(w) + " h=" + std::to_string(h) + " k=" + std::to_string(k));
+  RC_ASSERT(dump_on_failure(t.components_before == 95));
+  RC_ASSERT(dump_on_failure(t.components_after == 57));
+  RC_ASSERT(dump_on_failure(t.steps.size() == 2));
+  RC_ASSERT(dump_on_failure(check_validity(hm, nullptr, true).ok()));
+  RC_ASSERT(dump_on_failure(signature(extract_singularity(hm), false) == sig));
 }
 
 }  // namespace

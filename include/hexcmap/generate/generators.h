@@ -41,6 +41,42 @@ Hex_mesh singular_torus(int n, int s, int segments);
 /// non-manifold mesh).
 bool pillow_box(Hex_mesh& mesh, const Point3& lo, const Point3& hi, double shrink = 0.25);
 
+/// Two pillowed boxes side by side, one raised by `offset` layers: a
+/// (2 w + 3) x (w + 2) x (h + offset + 2) grid, margin 1, in which the
+/// w x w x h boxes A = [1, w+1] x [1, w+1] x [1, h+1] and
+/// B = [w+2, 2w+2] x [1, w+1] x [1+offset, h+1+offset] (a gap of one layer
+/// along x, no shared vertex) are each pillowed (pillow_box, shrink 0.25).
+/// Hexes (2w+3)(w+2)(h+offset+2) + 2 (2w^2 + 4wh); points
+/// (2w+4)(w+3)(h+offset+3) + 2 ((w+1)^2 (h+1) - (w-1)^2 (h-1)).
+/// Known structure: 12 B1 curves; per box 12 I5 curves (its edges, outer side),
+/// 12 I3 (the same edges, region side) and 8 I3 (each corner's edge to its
+/// twin); 8 nodes of degree 3 (grid corners), 16 of degree 4 per box; chi = 1.
+/// Base-complex: the separation surfaces are the planes of the boxes'
+/// faces, extended to the boundary, and the diagonal quads at the pillow
+/// edges; so |B_C| = (grid cells between the planes) + (pillow pieces):
+///   offset 0 (aligned):  5 x 3 x 3 + 2 x 6  = 57;
+///   0 < offset < h:      5 x 3 x 5 + 2 x 10 = 95 (B's bottom plane cuts A
+///                        and its 4 side pillows, A's top plane cuts B's);
+///   offset = h:          5 x 3 x 4 + 2 x 6  = 72 (B's bottom on A's top);
+///   offset > h:          5 x 3 x 5 + 2 x 6  = 87.
+/// For 0 < offset < h the misalignment is removable: the slabs of `offset`
+/// layers between the two bottoms and between the two tops are candidate
+/// base-complex sheets, and collapsing both (A loses `offset` layers, B
+/// too) leaves the aligned mesh of height h - offset: 57 components.  57 is
+/// the aligned minimum in the sense of §4: in the aligned mesh every
+/// candidate lies between a box and the boundary or between the boxes, and
+/// its collapse would change S, so remove_candidates stops there (tested
+/// for offset 0).  The greedy order (by W) reaches 57 when h > 2 offset:
+/// the slabs (width offset) rank before the overlap slab (width
+/// h - offset), as 6 (2 offset + 1) exceeds the difference in A + N
+/// (checked for w, offset <= 3).  At h = 2 offset the widths tie (for w = 1
+/// the whole W ties, and the candidates' order decides); when
+/// offset < h < 2 offset the overlap slab ranks first and its collapse puts
+/// B's bottom on A's top: 72, a local minimum.
+/// \see the paper's §4.1-4.3 (sheet removal, candidates, ranking)
+/// \pre w >= 1, h >= 1, offset >= 0
+Hex_mesh offset_pillow_pair(int w, int h, int offset);
+
 /// x -> R x + t with R a rotation (det +1).
 void rigid_transform(Hex_mesh& mesh, const std::array<std::array<double, 3>, 3>& rotation,
                      const Point3& translation);
