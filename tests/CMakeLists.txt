@@ -20,6 +20,7 @@ add_executable(test_cmap
   sheets/test_sheets.cpp
   collapse/test_collapse.cpp
   geometry/test_boundary_surface.cpp
+  geometry/test_features.cpp
   geometry/test_smooth.cpp
   geometry/test_untangle.cpp)
 target_include_directories(test_cmap PRIVATE support)

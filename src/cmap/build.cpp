@@ -17,7 +17,7 @@ void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, H
   for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
     const auto& p = mesh.points[v];
     map.vertices.push_back(m.create_vertex_attribute(Map_point(p[0], p[1], p[2])));
-    m.info_of_attribute<0>(map.vertices.back()) = Vertex_data{v, 0};
+    m.info_of_attribute<0>(map.vertices.back()) = Vertex_data{v, 0, v};
   }
   map.hex_darts.reserve(mesh.hexes.size());
   std::array<Dart, 24> d;

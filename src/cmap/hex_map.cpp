@@ -94,4 +94,24 @@ std::vector<Hex_index::Idx> index_beta3(const Hex_map& h) {
   return twin;
 }
 
+Vertex_tags vertex_tags(const Hex_map& map) {
+  Vertex_tags t;
+  t.flags.reserve(map.vertices.size());
+  t.origin.reserve(map.vertices.size());
+  for (const Vertex_handle v : map.vertices) {
+    const Vertex_data& d = map.lcc.info_of_attribute<0>(v);
+    t.flags.push_back(d.flags);
+    t.origin.push_back(d.origin);
+  }
+  return t;
+}
+
+void set_vertex_tags(Hex_map& map, const Vertex_tags& tags) {
+  for (std::size_t i = 0; i < map.vertices.size(); ++i) {
+    Vertex_data& d = map.lcc.info_of_attribute<0>(map.vertices[i]);
+    d.flags = tags.flags[i];
+    d.origin = tags.origin[i];
+  }
+}
+
 }  // namespace hexcmap

@@ -76,27 +76,41 @@ void renumber(Hex_map& map, const std::unordered_set<std::uint32_t>& removed) {
 
 namespace {
 
-/// What the postconditions compare, and the arrays to roll back to.  Also
-/// flags the vertices on singular curves or the boundary (Vertex_data), so
-/// that merges can keep them where they are.
+/// What the postconditions compare, and the arrays and vertex tags to roll
+/// back to.  Also flags the vertices on singular curves or the boundary
+/// (Vertex_data), so that merges can keep them where they are; the feature
+/// flags set by the caller are kept.
 struct Snapshot {
   Hex_mesh arrays;
+  Vertex_tags tags;
   std::int64_t euler = 0;
   std::string signature;
 };
 
 Snapshot take_snapshot(Hex_map& map) {
   Lcc& m = map.lcc;
-  Snapshot snap{export_hex_mesh(map), count_cells(map).euler(), {}};
+  Snapshot snap{export_hex_mesh(map), vertex_tags(map), count_cells(map).euler(), {}};
   const Singularity_structure s = extract_singularity(map);
   snap.signature = signature(s, false);
-  for (const Vertex_handle v : map.vertices) m.info_of_attribute<0>(v).flags = 0;
+  for (const Vertex_handle v : map.vertices) m.info_of_attribute<0>(v).flags &= ~(on_boundary | on_singular_curve);
   for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
     for (const std::uint32_t v : s.graph[*e].vertices) m.info_of_attribute<0>(map.vertices[v]).flags |= on_singular_curve;
   for (auto it = m.darts().begin(); it != m.darts().end(); ++it)
     if (m.is_free(it, 3)) m.info<0>(it).flags |= on_boundary;
   return snap;
 }
+
+}  // namespace
+
+int placement_rank(std::uint32_t flags) {
+  const bool boundary = flags & on_boundary, singular = flags & on_singular_curve;
+  if (flags & feature_corner) return 4;
+  if ((flags & on_feature_curve) || (boundary && singular)) return 3;
+  if (boundary) return 2;
+  return singular ? 1 : 0;
+}
+
+namespace {
 
 /// Contracts the sheet's edges, digons and pillows and renumbers the map.
 /// \pre collapse_refusal(map, sheet) is empty.  Returns "" or what failed
@@ -107,18 +121,18 @@ std::string contract_sheet(Hex_map& map, const Sheet& sheet) {
   // of both ends: whichever attribute survives the merge carries one of them.
   struct Merged {
     Point3 p;
-    std::uint32_t flags;
+    std::uint32_t flags, origin;
   };
   std::map<std::uint32_t, Merged> merged;
   for (const Dart e : sheet.edges) {
     const Vertex_handle va = m.vertex_attribute(e), vb = m.vertex_attribute(m.beta(e, 1));
     const auto& a = m.point_of_vertex_attribute(va);
     const auto& b = m.point_of_vertex_attribute(vb);
-    const std::uint32_t fa = m.info_of_attribute<0>(va).flags, fb = m.info_of_attribute<0>(vb).flags;
-    const bool sa = fa != 0, sb = fb != 0;
+    const Vertex_data &da = m.info_of_attribute<0>(va), &db = m.info_of_attribute<0>(vb);
+    const int ra = placement_rank(da.flags), rb = placement_rank(db.flags);
     const Point3 pa{a.x(), a.y(), a.z()}, pb{b.x(), b.y(), b.z()};
-    const Point3 p = sa && !sb ? pa : sb && !sa ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
-    merged[m.info_of_attribute<0>(va).id] = merged[m.info_of_attribute<0>(vb).id] = {p, fa | fb};
+    const Point3 p = ra > rb ? pa : rb > ra ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
+    merged[da.id] = merged[db.id] = {p, da.flags | db.flags, rb > ra ? db.origin : da.origin};
   }
   // Darts that survive each stage: per side quad (2-cell) its perpendicular
   // dart; per sheet hex a dart of a cap quad.
@@ -165,6 +179,7 @@ std::string contract_sheet(Hex_map& map, const Sheet& sheet) {
     if (const auto g = merged.find(m.info_of_attribute<0>(it).id); g != merged.end()) {
       m.point_of_vertex_attribute(it) = Map_point(g->second.p[0], g->second.p[1], g->second.p[2]);
       m.info_of_attribute<0>(it).flags = g->second.flags;
+      m.info_of_attribute<0>(it).origin = g->second.origin;
     }
   renumber(map, std::unordered_set<std::uint32_t>(sheet.hexes.begin(), sheet.hexes.end()));
   return "";
@@ -198,6 +213,7 @@ Collapse_report finish(Hex_map& map, Snapshot& snap, std::string reason, std::si
   r.reason = std::move(reason);
   if (!r.reason.empty()) {
     build_hex_map(snap.arrays, map);  // roll back: the map as it was
+    set_vertex_tags(map, snap.tags);
     r.rebuilt = true;
   }
   r.done = r.reason.empty();
@@ -250,7 +266,8 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   return finish(h, snap, std::move(reason), vertices);
 }
 
-Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha) {
+Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,
+                                const Removal_progress& progress) {
   Removal_trace trace;
   // Candidates whose collapse failed, by their hexes (ids survive a rebuild).
   std::set<std::vector<std::uint32_t>> failed;
@@ -263,7 +280,10 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
       break;
     }
     if (trace.steps.empty()) trace.components_before = bc.components;
-    else trace.steps.back().components_after = bc.components;
+    else {
+      trace.steps.back().components_after = bc.components;
+      if (progress) progress(trace.steps.back(), trace.steps.size());
+    }
     trace.components_after = bc.components;
     if (trace.steps.size() >= max_removals) {
       trace.stopped = "reached the limit of " + std::to_string(max_removals) + " removals";
@@ -305,6 +325,7 @@ namespace {
 
 struct Search_state {
   Hex_mesh arrays;
+  Vertex_tags tags;
   Removal_trace trace;
   double weight_sum = 0;
 };
@@ -319,12 +340,14 @@ bool better(const Search_state& a, const Search_state& b) {
 
 Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   const Hex_mesh start = export_hex_mesh(h);
+  const Vertex_tags start_tags = vertex_tags(h);
   // The greedy order first: the search keeps whichever is better.
-  Search_state greedy{{}, remove_candidates(h, o.max_removals, o.alpha), 0};
+  Search_state greedy{{}, {}, remove_candidates(h, o.max_removals, o.alpha), 0};
   for (const auto& step : greedy.trace.steps) greedy.weight_sum += step.weight;
   greedy.arrays = export_hex_mesh(h);
+  greedy.tags = vertex_tags(h);
 
-  Search_state root{start, {}, 0};
+  Search_state root{start, start_tags, {}, 0};
   {
     Hex_map m;
     build_hex_map(root.arrays, m);
@@ -353,6 +376,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
         // Each trial on a fresh copy; candidate k of the same ranking.
         Hex_map trial;
         build_hex_map(state.arrays, trial);
+        set_vertex_tags(trial, state.tags);
         const Singularity_structure ts = extract_singularity(trial);
         Base_complex tbc;
         extract_base_complex(trial, ts, tbc);
@@ -364,7 +388,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
         Base_complex after;
         extract_base_complex(trial, after_s, after);
         if (!after.error.empty()) continue;
-        Search_state child{export_hex_mesh(trial), state.trace, state.weight_sum + sheets[k].weight};
+        Search_state child{export_hex_mesh(trial), vertex_tags(trial), state.trace, state.weight_sum + sheets[k].weight};
         child.trace.steps.push_back({sheets[k].width, trial.number_of_hexes(), after.components, sheets[k].weight});
         child.trace.components_after = after.components;
         children.push_back(std::move(child));
@@ -372,6 +396,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
     }
     std::sort(children.begin(), children.end(), better);
     if (children.size() > o.beam_width) children.resize(o.beam_width);
+    if (o.progress && !children.empty()) o.progress(children.front().trace.steps.back(), children.front().trace.steps.size());
     for (const auto& c : children)
       if (better(c, best)) best = c;
     beam = std::move(children);
@@ -381,6 +406,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   chosen.trace.stopped = keep_greedy ? "search: greedy order kept (" + greedy.trace.stopped + ")"
                                             : "search: " + std::to_string(collapses) + " trial collapses";
   build_hex_map(chosen.arrays, h);
+  set_vertex_tags(h, chosen.tags);
   return chosen.trace;
 }
 

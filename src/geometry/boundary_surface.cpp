@@ -40,7 +40,8 @@ struct Boundary_surface::Tree {
 };
 
 Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_unique<Tree>()) {
-  const auto quads = boundary_quads(mesh);
+  quads_ = boundary_quads(mesh);
+  const auto& quads = quads_;
   std::vector<char> used(mesh.points.size(), 0);
   Point3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const auto& q : quads) {
@@ -68,6 +69,33 @@ Boundary_surface::~Boundary_surface() = default;
 
 Point3 Boundary_surface::closest_point(const Point3& p) const {
   const K::Point_3 c = tree_->tree.closest_point(point(p));
+  return {c.x(), c.y(), c.z()};
+}
+
+Point3 Boundary_surface::closest_point(const Point3& p, Point3& normal) const {
+  const auto [c, it] = tree_->tree.closest_point_and_primitive(point(p));
+  const K::Vector_3 n = it->supporting_plane().orthogonal_vector();
+  const double len = std::sqrt(n.squared_length());
+  normal = len > 0 ? Point3{n.x() / len, n.y() / len, n.z() / len} : Point3{0, 0, 0};
+  return {c.x(), c.y(), c.z()};
+}
+
+Point3 Boundary_surface::closest_point(const Point3& p, Location& where) const {
+  const auto [c, it] = tree_->tree.closest_point_and_primitive(point(p));
+  const std::size_t t = static_cast<std::size_t>(it - tree_->triangles.cbegin());
+  const int i = static_cast<int>(t % 4);
+  where.quad = quads_[t / 4];
+  // Barycentric coordinates of c in the triangle (q_i, q_i+1, centroid).
+  const Triangle& tr = *it;
+  const K::Vector_3 v0 = tr[1] - tr[0], v1 = tr[2] - tr[0], v2 = c - tr[0];
+  const double d00 = v0 * v0, d01 = v0 * v1, d11 = v1 * v1, d20 = v2 * v0, d21 = v2 * v1;
+  const double den = d00 * d11 - d01 * d01;
+  double lb = den > 0 ? (d11 * d20 - d01 * d21) / den : 0, lc = den > 0 ? (d00 * d21 - d01 * d20) / den : 0;
+  lb = std::clamp(lb, 0.0, 1.0), lc = std::clamp(lc, 0.0, 1.0 - lb);
+  const double la = 1 - lb - lc;
+  where.weights = {lc / 4, lc / 4, lc / 4, lc / 4};
+  where.weights[i] += la;
+  where.weights[(i + 1) % 4] += lb;
   return {c.x(), c.y(), c.z()};
 }
 

@@ -39,8 +39,8 @@ double length(const Point3& a, const Point3& b) {
 
 }  // namespace
 
-Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<char>& fixed,
-                        const std::vector<char>& on_boundary, const Smoothing_options& o) {
+Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                        const std::vector<Vertex_role>& role, const Smoothing_options& o) {
   Smoothing_report r;
   r.before = summarize_quality(mesh);
   const std::size_t nv = mesh.points.size();
@@ -59,7 +59,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const s
   for (; r.passes < o.passes; ++r.passes) {
     std::size_t moves = 0;
     for (std::uint32_t v = 0; v < nv; ++v) {
-      if (fixed[v] || neighbours[v].empty()) continue;
+      if (role[v] == Vertex_role::corner || neighbours[v].empty()) continue;
       const Point3 old = mesh.points[v];
       Point3 avg{0, 0, 0};
       double edge = 0;
@@ -85,7 +85,8 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const s
       Local_quality best = q_old;
       Point3 best_p = old;
       for (Point3 p : trials) {
-        if (on_boundary[v]) p = surface.closest_point(p);
+        if (role[v] == Vertex_role::surface) p = surface.closest_point(p);
+        if (role[v] == Vertex_role::curve) p = curves.closest_point(p);
         mesh.points[v] = p;
         const Local_quality q = local_quality(mesh, hexes_at[v]);
         if (q.better_than(best)) best = q, best_p = p;
@@ -98,6 +99,34 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const s
   }
   r.after = summarize_quality(mesh);
   return r;
+}
+
+void relax_boundary(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<Vertex_role>& role,
+                    int iterations, double step) {
+  std::vector<std::vector<std::uint32_t>> neighbours(mesh.points.size());
+  for (const auto& q : boundary_quads(mesh))
+    for (int i = 0; i < 4; ++i) {
+      neighbours[q[i]].push_back(q[(i + 1) % 4]);
+      neighbours[q[(i + 1) % 4]].push_back(q[i]);
+    }
+  for (auto& n : neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  std::vector<Point3> next = mesh.points;
+  for (int it = 0; it < iterations; ++it) {
+    for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
+      if (role[v] != Vertex_role::surface || neighbours[v].empty()) continue;
+      Point3 avg{0, 0, 0};
+      for (const auto n : neighbours[v])
+        for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
+      Point3 p;
+      for (int k = 0; k < 3; ++k) p[k] = (1 - step) * mesh.points[v][k] + step * avg[k];
+      next[v] = surface.closest_point(p);
+    }
+    mesh.points.swap(next);
+    next = mesh.points;
+  }
 }
 
 }  // namespace hexcmap

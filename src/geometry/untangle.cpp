@@ -32,12 +32,58 @@ M3 cofactor(const M3& m) {
   return c;
 }
 
+/// A sliding vertex's penalty w |P (p - q)|^2, P = n n^T (surface: the
+/// normal part) or I - t t^T (curve: all but the tangent part).
+struct Slide {
+  std::uint32_t vertex = 0;
+  bool curve = false;
+  Point3 q{}, dir{};  // closest point; normal (surface) or tangent (curve)
+  double weight = 0;
+};
+
+/// A reference sample pulling a point of the mesh's boundary:
+/// w |sum weights[i] p(quad[i]) - target|^2.
+struct Attractor {
+  Boundary_surface::Location at;
+  Point3 target{};
+  double weight = 0;
+};
+
 struct Problem {
   const Hex_mesh& mesh;
   std::vector<double> scale;        // per hex
   std::vector<std::int64_t> slot;   // vertex -> variable index or -1
+  std::vector<Slide> slides;
+  std::vector<Attractor> attractors;
   double eps = 1;
   static constexpr double theta = 0.5;
+
+  double penalty(const std::vector<double>& x, std::vector<double>& grad) const {
+    double e = 0;
+    for (const Slide& sl : slides) {
+      const std::int64_t i = slot[sl.vertex];
+      Point3 d;
+      for (int k = 0; k < 3; ++k) d[k] = x[3 * i + k] - sl.q[k];
+      const double dn = d[0] * sl.dir[0] + d[1] * sl.dir[1] + d[2] * sl.dir[2];
+      Point3 r;  // the penalised part of d
+      for (int k = 0; k < 3; ++k) r[k] = sl.curve ? d[k] - dn * sl.dir[k] : dn * sl.dir[k];
+      e += sl.weight * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      for (int k = 0; k < 3; ++k) grad[3 * i + k] += 2 * sl.weight * r[k];
+    }
+    for (const Attractor& a : attractors) {
+      Point3 r{-a.target[0], -a.target[1], -a.target[2]};
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = a.at.quad[j];
+          r[k] += a.at.weights[j] * (slot[v] >= 0 ? x[3 * slot[v] + k] : mesh.points[v][k]);
+        }
+      e += a.weight * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      for (int j = 0; j < 4; ++j)
+        if (const std::int64_t i = slot[a.at.quad[j]]; i >= 0)
+          for (int k = 0; k < 3; ++k) grad[3 * i + k] += 2 * a.weight * a.at.weights[j] * r[k];
+    }
+    return e;
+  }
 
   /// Energy and gradient at x (free vertex coordinates).
   double evaluate(const std::vector<double>& x, std::vector<double>& grad, double* min_det = nullptr) const {
@@ -79,7 +125,7 @@ struct Problem {
       }
     }
     if (min_det) *min_det = md;
-    return e;
+    return e + penalty(x, grad);
   }
 };
 
@@ -165,15 +211,25 @@ std::size_t inverted_corners(const Hex_mesh& mesh) {
 Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o) {
   Untangle_report r;
   r.inverted_corners_before = inverted_corners(mesh);
-  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1)};
+  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1), {}, {}};
+  const bool sliding = o.surface && o.curves && o.role;
+  const auto slides = [&](std::size_t v) {
+    if (!sliding || fixed[v]) return false;
+    const Vertex_role r = (*o.role)[v];
+    return r == Vertex_role::surface || (r == Vertex_role::curve && !o.curves->empty());
+  };
   std::int64_t free = 0;
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (!fixed[v]) p.slot[v] = free++;
+    if (!fixed[v] && (!sliding || (*o.role)[v] == Vertex_role::interior || slides(v))) p.slot[v] = free++;
   if (free == 0) {
     r.inverted_corners_after = r.inverted_corners_before;
     return r;
   }
   for (const auto& hv : mesh.hexes) {
+    if (!o.hex_scale.empty()) {
+      p.scale.push_back(std::max(o.hex_scale[p.scale.size()], 1e-12));
+      continue;
+    }
     double sum = 0;
     for (const auto& e : hex_edges) {
       const auto& a = mesh.points[hv[e[0]]];
@@ -186,16 +242,56 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
     if (p.slot[v] >= 0)
       for (int k = 0; k < 3; ++k) x[3 * p.slot[v] + k] = mesh.points[v][k];
+  // Sliding vertices: the penalty's scale is the mean scale of their hexes.
+  std::vector<double> vertex_scale(mesh.points.size(), 0.0), hexes_at(mesh.points.size(), 0.0);
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+    for (const auto v : mesh.hexes[h]) vertex_scale[v] += p.scale[h], hexes_at[v] += 1;
+  const auto position = [&](std::size_t v) {
+    return Point3{x[3 * p.slot[v]], x[3 * p.slot[v] + 1], x[3 * p.slot[v] + 2]};
+  };
+  const auto refresh_slides = [&](bool snap) {
+    p.slides.clear();
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+      if (!slides(v)) continue;
+      Slide sl;
+      sl.vertex = static_cast<std::uint32_t>(v);
+      sl.curve = (*o.role)[v] == Vertex_role::curve;
+      sl.q = sl.curve ? o.curves->closest_point(position(v), sl.dir) : o.surface->closest_point(position(v), sl.dir);
+      const double s = vertex_scale[v] / hexes_at[v];
+      sl.weight = o.sliding_weight / (s * s);
+      if (snap)
+        for (int k = 0; k < 3; ++k) x[3 * p.slot[v] + k] = sl.q[k];
+      p.slides.push_back(sl);
+    }
+    if (!sliding || o.coverage_weight <= 0) return;
+    Hex_mesh now = mesh;
+    for (std::size_t v = 0; v < now.points.size(); ++v)
+      if (p.slot[v] >= 0) now.points[v] = position(v);
+    const Boundary_surface own(now);
+    p.attractors.clear();
+    for (const Point3& target : o.surface->samples()) {
+      Attractor a;
+      a.target = target;
+      own.closest_point(target, a.at);
+      double s = 0;
+      for (const auto v : a.at.quad) s += vertex_scale[v] / hexes_at[v] / 4;
+      a.weight = o.coverage_weight / (s * s);
+      p.attractors.push_back(a);
+    }
+  };
   double min_det = 0;
   p.eps = 1;
+  refresh_slides(false);
   p.evaluate(x, g, &min_det);
   for (; r.outer_iterations < o.outer_iterations; ++r.outer_iterations) {
     // e follows the smallest determinant (Garanzha et al., section 4).
     p.eps = min_det > 0 ? std::max(1e-6, 0.1 * p.eps) : std::sqrt(1e-8 + 0.04 * min_det * min_det);
     lbfgs(p, x, o.inner_iterations);
+    refresh_slides(false);
     p.evaluate(x, g, &min_det);
     if (min_det > 0.05 && r.outer_iterations >= 2) break;
   }
+  refresh_slides(true);  // sliding vertices end on the reference
   Hex_mesh& m = mesh;
   for (std::size_t v = 0; v < m.points.size(); ++v)
     if (p.slot[v] >= 0)

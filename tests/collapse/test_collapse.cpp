@@ -46,17 +46,48 @@ TEST(Collapse, BoundaryLayerMergesBoundaryVertices) {
   ASSERT_TRUE(r.done) << r.reason;
   EXPECT_EQ(r.hexes_after, 8u);
   EXPECT_VALID_HEX_MAP(h);
-  // Merged positions: the centre (1,1,0)-(1,1,1) pair has one end on the
-  // boundary, which wins (z = 0); the other pairs have both ends on the
-  // boundary and meet at the midpoint (z = 0.5).
+  // Merged positions by placement_rank: the centre pair (1,1,0)-(1,1,1) has
+  // one end on the boundary (rank 2, z = 0) and one inside; the pairs at the
+  // middle of the bottom's sides have their bottom end on a boundary B1
+  // curve (rank 3) and their top end on a face (rank 2): they stay at z = 0.
+  // The 4 corner pairs have both ends on B1 curves and meet at z = 0.5.
   const Hex_mesh after = export_hex_mesh(h);
   int at_zero = 0, at_half = 0;
   for (const auto& p : after.points) {
     at_zero += p[2] == 0.0;
     at_half += p[2] == 0.5;
   }
-  EXPECT_EQ(at_zero, 1);
-  EXPECT_EQ(at_half, 8);
+  EXPECT_EQ(at_zero, 5);
+  EXPECT_EQ(at_half, 4);
+}
+
+TEST(Collapse, FeatureFlagsAndOriginsSurviveACollapseAndItsRollback) {
+  Hex_mesh m = generate::grid(2, 2, 3);
+  Hex_map h;
+  build_hex_map(m, h);
+  // Mark vertex 4 ((1,1,0), bottom centre) a feature corner: it keeps its
+  // place and gives its origin to the merged vertex.
+  h.lcc.info_of_attribute<0>(h.vertices[4]).flags |= feature_corner;
+  const Collapse_report r = collapse_sheet(h, sheet_through(h, 0, 9));
+  ASSERT_TRUE(r.done) << r.reason;
+  const Vertex_tags t = vertex_tags(h);
+  std::size_t corners = 0;
+  for (std::size_t v = 0; v < t.flags.size(); ++v)
+    if (t.flags[v] & feature_corner) {
+      ++corners;
+      EXPECT_EQ(t.origin[v], 4u);
+      EXPECT_EQ(export_hex_mesh(h).points[v], (Point3{1, 1, 0}));
+    }
+  EXPECT_EQ(corners, 1u);
+  // A refused-and-rolled-back removal (the only hex) keeps the tags too.
+  Hex_mesh one = generate::grid(1, 1, 1);
+  Hex_map g;
+  build_hex_map(one, g);
+  g.lcc.info_of_attribute<0>(g.vertices[3]).flags |= on_feature_curve;
+  const Collapse_report back = collapse_sheet(g, extract_sheets(g).front());
+  ASSERT_FALSE(back.done);
+  EXPECT_TRUE(vertex_tags(g).flags[3] & on_feature_curve);
+  EXPECT_EQ(vertex_tags(g).origin[3], 3u);
 }
 
 TEST(Collapse, RemovingAPillowIsRolledBack) {

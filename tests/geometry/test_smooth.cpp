@@ -15,17 +15,23 @@ TEST(Smooth, PullsATangledVertexBackAndKeepsTheBoundary) {
   // A boundary vertex moved off the surface, and one fixed vertex.
   const std::uint32_t b = (0 * 5 + 2) * 5 + 2;  // (2,2,0) on the bottom face
   m.points[b] = {2.3, 2.0, 0.0};
-  std::vector<char> fixed(m.points.size(), 0), on_boundary(m.points.size(), 0);
-  for (const auto& q : boundary_quads(m))
-    for (const auto x : q) on_boundary[x] = 1;
-  fixed[0] = 1;
+  // A vertex of a box edge moved off it: it slides back onto the edge.
+  const std::uint32_t c = 2;  // (2,0,0)
+  m.points[c] = {2.3, 0.2, -0.1};
+  const Boundary_features features = detect_features(reference);
+  ASSERT_EQ(features.role[0], Vertex_role::corner);
+  ASSERT_EQ(features.role[c], Vertex_role::curve);
+  ASSERT_EQ(features.role[b], Vertex_role::surface);
   const Boundary_surface surface(reference);
-  const Smoothing_report r = smooth(m, surface, fixed, on_boundary);
+  const Feature_curves curves(reference, features);
+  const Smoothing_report r = smooth(m, surface, curves, features.role);
   EXPECT_GT(r.before.inverted, 0u);
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_GT(r.after.min, r.before.min);
   EXPECT_GT(r.after.min, 0.5);
-  EXPECT_EQ(m.points[0], reference.points[0]);               // fixed
+  EXPECT_EQ(m.points[0], reference.points[0]);               // a corner
+  EXPECT_NEAR(m.points[c][1], 0.0, 1e-12);                   // on its edge
+  EXPECT_NEAR(m.points[c][2], 0.0, 1e-12);
   EXPECT_NEAR(surface.distance(m.points[b]), 0.0, 1e-12);    // on the surface
   EXPECT_NEAR(m.points[b][2], 0.0, 1e-12);
   EXPECT_NEAR(hausdorff_ratio(m, reference), 0.0, 1e-9);     // same box
@@ -34,11 +40,10 @@ TEST(Smooth, PullsATangledVertexBackAndKeepsTheBoundary) {
 TEST(Smooth, NeverMakesAGoodMeshWorse) {
   Hex_mesh m = generate::singular_column(5, 2, 3);
   const Hex_mesh reference = m;
-  std::vector<char> fixed(m.points.size(), 0), on_boundary(m.points.size(), 0);
-  for (const auto& q : boundary_quads(m))
-    for (const auto x : q) on_boundary[x] = 1;
+  const Boundary_features features = detect_features(reference);
   const Boundary_surface surface(reference);
-  const Smoothing_report r = smooth(m, surface, fixed, on_boundary);
+  const Feature_curves curves(reference, features);
+  const Smoothing_report r = smooth(m, surface, curves, features.role);
   EXPECT_GE(r.after.min, r.before.min - 1e-9);
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_LT(hausdorff_ratio(m, reference), 0.02);

@@ -37,8 +37,12 @@ struct Dart_data {
 
 /// Information stored on each vertex attribute.
 struct Vertex_data {
-  std::uint32_t id = 0;    ///< index into Hex_mesh::points
-  std::uint32_t flags = 0; ///< Vertex_flag bits, set by analyses that need them
+  std::uint32_t id = 0;     ///< index into Hex_mesh::points
+  std::uint32_t flags = 0;  ///< Vertex_flag bits, set by analyses that need them
+  /// The vertex of the mesh the map was first built from that this one
+  /// descends from: its id at build time; a collapse gives a merged vertex
+  /// the origin of the end whose position it keeps.
+  std::uint32_t origin = 0;
   friend bool operator==(const Vertex_data&, const Vertex_data&) = default;
 };
 
@@ -46,6 +50,10 @@ enum Vertex_flag : std::uint32_t {
   on_boundary = 1u << 0,
   on_singular_curve = 1u << 1,
   singular_node = 1u << 2,
+  // Set by the caller from the input's geometry (geometry/features.h) and
+  // kept through collapses: the end that holds a feature keeps its place.
+  on_feature_curve = 1u << 3,
+  feature_corner = 1u << 4,
 };
 
 struct Hex_map_items {
@@ -122,5 +130,15 @@ Dart_const dart_at_slot(const Lcc& m, Dart_const frame, int s);
 
 /// Vertex ids of the 8 corners in the frame of d (see hex_corner_darts).
 std::array<std::uint32_t, 8> hex_corners(const Lcc& m, Dart_const d);
+
+/// What a map's vertex attributes carry beyond the point, by vertex id: the
+/// Vertex_data flags and origins.  A map rebuilt from its arrays
+/// (build_hex_map) starts afresh; set_vertex_tags puts these back.
+struct Vertex_tags {
+  std::vector<std::uint32_t> flags, origin;
+};
+Vertex_tags vertex_tags(const Hex_map& map);
+/// \pre tags.flags.size() == tags.origin.size() == map.number_of_vertices()
+void set_vertex_tags(Hex_map& map, const Vertex_tags& tags);
 
 }  // namespace hexcmap

@@ -10,6 +10,7 @@
 // is rebuilt from the arrays it had before, so nothing is lost.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "hexcmap/cmap/hex_map.h"
@@ -37,8 +38,16 @@ struct Collapse_report {
   std::size_t vertices_before = 0, vertices_after = 0;
 };
 
-/// Collapses `sheet`.  Merged vertices take the position of the end that is
-/// on a singular curve or the boundary when only one is, else the midpoint.
+/// Where a merged vertex goes: the end of higher rank keeps its position
+/// (and gives the merged vertex its Vertex_data::origin); equal ranks meet
+/// at the midpoint.  Ranks, from Vertex_data flags: 4 a feature corner,
+/// 3 a feature curve (on_feature_curve, or a boundary singular curve),
+/// 2 the boundary, 1 an interior singular curve, 0 the rest.
+int placement_rank(std::uint32_t flags);
+
+/// Collapses `sheet`.  Merged vertices are placed by placement_rank; the
+/// feature flags of Vertex_data are kept, the boundary and singular-curve
+/// flags recomputed before each collapse.
 /// \post done: map valid (V1..V6), hex count lowered by the sheet's hexes,
 ///       Euler characteristic and singularity signature (curves, valences,
 ///       kinds, incidences; not lengths) unchanged, and the map is a hex
@@ -73,7 +82,10 @@ struct Removal_trace {
 /// refused or rolled back), re-extract S and B, repeat until no candidate is
 /// left or `max_removals` are done.  Merged vertices are placed by the rule
 /// of collapse_sheet; no smoothing or untangling is done here.
-Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0);
+/// `progress`, when given, is called after each removal.
+using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
+Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
+                                const Removal_progress& progress = {});
 
 /// `--order search`: a beam search over removal orders.  From each of the
 /// `beam_width` best states (fewest components, then lowest sum of W) every
@@ -89,6 +101,7 @@ struct Search_options {
   double alpha = 6.0;
   std::size_t beam_width = 1;
   std::size_t max_collapses = 400;
+  Removal_progress progress;  ///< called with the best child of each level
 };
 Removal_trace search_removals(Hex_map& h, const Search_options& options);
 

@@ -27,7 +27,18 @@ class Boundary_surface {
 
   /// The closest point of the surface to p.
   Point3 closest_point(const Point3& p) const;
+  /// The same, and the unit normal of the triangle it lies on.
+  Point3 closest_point(const Point3& p, Point3& normal) const;
   double distance(const Point3& p) const;
+  /// Where the closest point lies: on boundary quad `quad` (vertex ids of
+  /// the mesh the surface was made from) with bilinear-free weights
+  /// `weights` of its 4 vertices (barycentric in the quad's centroid fan;
+  /// they sum to 1, and the point is sum weights[i] * vertex i).
+  struct Location {
+    std::array<std::uint32_t, 4> quad{};
+    std::array<double, 4> weights{};
+  };
+  Point3 closest_point(const Point3& p, Location& where) const;
   /// Length of the diagonal of the surface's bounding box.
   double diagonal() const { return diagonal_; }
   /// Points that sample the surface: its vertices and quad centroids.
@@ -36,6 +47,7 @@ class Boundary_surface {
  private:
   struct Tree;
   std::unique_ptr<Tree> tree_;
+  std::vector<std::array<std::uint32_t, 4>> quads_;  ///< triangle t lies in quads_[t / 4], after corner t % 4
   std::vector<Point3> samples_;
   double diagonal_ = 0;
 };

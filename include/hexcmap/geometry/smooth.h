@@ -9,12 +9,15 @@
 // surface.  The best trial is kept if it beats the current position, judged
 // lexicographically on the vertex's hexes: fewer inverted, higher minimum,
 // higher mean scaled Jacobian.  So no pass makes any vertex's neighbourhood
-// worse.  Fixed vertices do not move.
+// worse.  Each vertex moves by its role (geometry/features.h): a corner does
+// not move, a curve vertex's trials are projected onto the feature curves, a
+// surface vertex's onto the boundary surface, an interior vertex is free.
 #pragma once
 
 #include <vector>
 
 #include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/features.h"
 #include "hexcmap/io/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
@@ -31,9 +34,18 @@ struct Smoothing_report {
   Quality_summary before, after;
 };
 
-/// \pre fixed.size() == mesh.points.size(); on_boundary likewise (1 = the
-///      vertex is on the mesh boundary and is kept on `surface`)
-Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<char>& fixed,
-                        const std::vector<char>& on_boundary, const Smoothing_options& options = {});
+/// \pre role.size() == mesh.points.size(); `curves` is not empty when some
+///      role is Vertex_role::curve
+Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                        const std::vector<Vertex_role>& role, const Smoothing_options& options = {});
+
+/// Tangential relaxation of the boundary: `iterations` Jacobi passes in
+/// which every surface vertex moves by `step` toward the mean of its
+/// boundary-quad neighbours and is projected back onto `surface`; corners
+/// and curve vertices stay.  It evens out boundary vertices that a collapse
+/// left crowded on one side, unguarded: untangle the interior afterwards.
+/// \pre role.size() == mesh.points.size()
+void relax_boundary(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<Vertex_role>& role,
+                    int iterations = 20, double step = 0.5);
 
 }  // namespace hexcmap

@@ -8,11 +8,14 @@
 //   E = sum over corners of (1 - theta) tr(J^T J) / chi^(2/3) + theta (D^2 + 1) / chi,
 // theta = 1/2, finite for inverted corners.  Outer iterations lower e as the
 // smallest D rises; each inner minimisation is L-BFGS over the free
-// vertices.  Fixed vertices (the boundary, typically) do not move.
+// vertices.  Fixed vertices do not move; boundary vertices either are fixed
+// or slide on the reference boundary (Untangle_options).
 #pragma once
 
 #include <vector>
 
+#include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/features.h"
 #include "hexcmap/io/hex_mesh.h"
 
 namespace hexcmap {
@@ -20,6 +23,25 @@ namespace hexcmap {
 struct Untangle_options {
   int outer_iterations = 30;
   int inner_iterations = 60;
+  /// Boundary sliding (set all three, or none): vertices that are not fixed
+  /// and whose role is surface or curve move too, held near the reference
+  /// by a penalty sliding_weight * (distance to the tangent plane of
+  /// `surface`, or to the tangent line of `curves`, at their closest point
+  /// / hex scale)^2, refreshed every outer iteration, and are projected onto
+  /// the surface or curves at the end.  Corners do not move.
+  const Boundary_surface* surface = nullptr;
+  const Feature_curves* curves = nullptr;
+  const std::vector<Vertex_role>* role = nullptr;
+  double sliding_weight = 100;
+  /// Coverage, with sliding: each sample of `surface` pulls the closest
+  /// point of the mesh's own boundary toward it (weight coverage_weight /
+  /// hex scale^2, spread over that quad's vertices), so that no part of the
+  /// reference is left uncovered (the other half of the Hausdorff distance).
+  double coverage_weight = 0;
+  /// Per hex, the length J is divided by; empty: the hex's mean edge length
+  /// at the start (each hex then keeps its size; a reference taken from the
+  /// input evens out hexes a collapse stretched).
+  std::vector<double> hex_scale;
 };
 
 struct Untangle_report {

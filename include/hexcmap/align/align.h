@@ -1,0 +1,73 @@
+// hexcmap/align/align.h -- the alignment job end to end, behind a plain
+// interface (no CGAL in this header): read arrays, remove misaligned
+// singularities sheet by sheet (§4.1-4.3, by collapse), restore the
+// geometry (boundary and features back on the input, untangle, smooth),
+// check, report the paper's Table 1 row.
+//
+// Steps:
+//  1. the input's boundary features (geometry/features.h) flag its vertices,
+//     so that a collapse keeps corners and feature curves where they were;
+//  2. removals: greedy (remove_candidates) or the beam search
+//     (search_removals), at most `max_removals` (the paper's p);
+//  3. geometry: every vertex takes the role of the input vertex it descends
+//     from (Vertex_data::origin): feature-curve vertices are projected onto
+//     the input's feature edges, surface vertices onto its boundary; then
+//     untangle (boundary held) and guarded smoothing (corners fixed, curve
+//     and surface vertices slide);
+//  4. checks on the output arrays, rebuilt from scratch: they build into a
+//     valid map, the singularity signature equals the input's, and the
+//     base-complex gives the components the loop reported.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/quality/scaled_jacobian.h"
+
+namespace hexcmap {
+
+struct Align_step {
+  std::size_t removal = 0;  ///< 1, 2, ...
+  std::size_t width = 0, hexes_after = 0, components_after = 0;
+  double weight = 0;
+};
+
+struct Align_options {
+  std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
+  double alpha = 6.0;
+  bool search = false;             ///< --order search (beam over removal orders)
+  std::size_t beam_width = 1;
+  std::size_t max_collapses = 400;  ///< budget of the search
+  double feature_angle = 35.0;     ///< degrees; see detect_features
+  bool optimize = true;            ///< step 3 (off: positions as the collapse leaves them)
+  std::function<void(const Align_step&)> progress;  ///< after each removal
+  std::function<void(const std::string&)> stage;    ///< at the start of each stage
+};
+
+struct Align_report {
+  std::size_t hexes_before = 0, hexes_after = 0;
+  std::size_t candidates_at_start = 0, candidates_removed = 0;
+  std::size_t components_before = 0, components_after = 0;
+  double ar = 0;  ///< (components_before - components_after) / components_before
+  Quality_summary sj_before, sj_after;
+  bool singularity_preserved = false;  ///< output's signature == input's (rebuilt from the arrays)
+  bool components_confirmed = false;   ///< output's base-complex has components_after components
+  double hausdorff_ratio = 0;          ///< boundary distance / bounding-box diagonal
+  std::size_t feature_corners = 0, feature_curve_vertices = 0;
+  std::size_t inverted_corners_untangled = 0;
+  std::vector<Align_step> steps;
+  std::string stopped;  ///< why the removal loop ended
+  double seconds = 0, seconds_removals = 0, seconds_geometry = 0;
+};
+
+/// \pre `input` builds (build_hex_map throws Build_error otherwise)
+/// \post `output` builds; report.singularity_preserved and
+///       report.components_confirmed say whether the checks of step 4 hold
+///       (they do unless there is a bug: each collapse checks the same).
+Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& options = {});
+
+}  // namespace hexcmap

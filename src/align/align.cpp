@@ -1,0 +1,193 @@
+#include "hexcmap/align/align.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "hexcmap/base_complex/base_complex.h"
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/collapse/collapse.h"
+#include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/smooth.h"
+#include "hexcmap/geometry/untangle.h"
+#include "hexcmap/singularity/singularity.h"
+
+namespace hexcmap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Roles of the output's vertices: that of the input vertex each descends
+/// from, corrected by the output's own boundary (a role never puts an
+/// interior vertex on the surface or the reverse).
+std::vector<Vertex_role> output_roles(const Hex_mesh& out, const std::vector<std::uint32_t>& origin,
+                                      const Boundary_features& features) {
+  std::vector<char> on_boundary(out.points.size(), 0);
+  for (const auto& q : boundary_quads(out))
+    for (const auto v : q) on_boundary[v] = 1;
+  std::vector<Vertex_role> role(out.points.size());
+  for (std::size_t v = 0; v < role.size(); ++v) {
+    role[v] = features.role[origin[v]];
+    if (!on_boundary[v]) role[v] = Vertex_role::interior;
+    else if (role[v] == Vertex_role::interior) role[v] = Vertex_role::surface;
+  }
+  return role;
+}
+
+/// The length each output hex is measured by while untangling: the mean
+/// input edge length at the input vertices its corners descend from, so
+/// that hexes a collapse stretched are pulled back to the input's sizes.
+std::vector<double> reference_scales(const Hex_mesh& input, const Hex_mesh& out, const std::vector<std::uint32_t>& origin) {
+  std::vector<double> length(input.points.size(), 0.0), count(input.points.size(), 0.0);
+  for (const auto& hv : input.hexes)
+    for (const auto& e : hex_edges) {
+      const Point3 &a = input.points[hv[e[0]]], &b = input.points[hv[e[1]]];
+      const double l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      for (const auto v : {hv[e[0]], hv[e[1]]}) length[v] += l, count[v] += 1;
+    }
+  std::vector<double> scale;
+  scale.reserve(out.hexes.size());
+  for (const auto& hv : out.hexes) {
+    double s = 0;
+    for (const auto v : hv) s += length[origin[v]] / count[origin[v]] / 8;
+    scale.push_back(s);
+  }
+  return scale;
+}
+
+/// Step 3 of align(): boundary and features back on the input; untangle
+/// with the boundary sliding on it (twice: without and with the coverage
+/// term, keeping the result with fewer inverted hexes, then the smaller
+/// Hausdorff distance), guarded smoothing; while hexes are still inverted,
+/// untangle again with the boundary held, then sliding, smoothing after each.
+void restore_geometry(const Hex_mesh& input, const Boundary_features& features, const std::vector<std::uint32_t>& origin,
+                      Hex_mesh& out, Align_report& report) {
+  const Boundary_surface surface(input);
+  const Feature_curves curves(input, features);
+  std::vector<Vertex_role> role = output_roles(out, origin, features);
+  for (std::size_t v = 0; v < role.size(); ++v) {
+    if (role[v] == Vertex_role::curve && curves.empty()) role[v] = Vertex_role::surface;
+    if (role[v] == Vertex_role::corner) out.points[v] = input.points[origin[v]];
+    if (role[v] == Vertex_role::curve) out.points[v] = curves.closest_point(out.points[v]);
+    if (role[v] == Vertex_role::surface) out.points[v] = surface.closest_point(out.points[v]);
+  }
+  Untangle_options sliding;
+  sliding.surface = &surface;
+  sliding.curves = &curves;
+  sliding.role = &role;
+  sliding.sliding_weight = 1000;
+  sliding.hex_scale = reference_scales(input, out, origin);
+  const std::vector<char> none(role.size(), 0);
+  std::vector<char> boundary(role.size(), 0);
+  for (std::size_t v = 0; v < role.size(); ++v) boundary[v] = role[v] != Vertex_role::interior;
+
+  struct Trial {
+    Hex_mesh mesh;
+    std::size_t inverted = 0, untangled = 0;
+    double hausdorff = 0;
+  };
+  std::vector<Trial> trials;
+  for (const double coverage : {0.0, 3.0}) {
+    Trial t{out};
+    sliding.coverage_weight = coverage;
+    const Untangle_report u = untangle(t.mesh, none, sliding);
+    t.untangled = u.inverted_corners_before - std::min(u.inverted_corners_before, u.inverted_corners_after);
+    t.inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+    sliding.coverage_weight = 0;
+    for (int round = 0; round < 2 && t.inverted > 0; ++round) {
+      untangle(t.mesh, round == 0 ? boundary : none, sliding);
+      t.inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+    }
+    t.hausdorff = hausdorff_ratio(t.mesh, input);
+    trials.push_back(std::move(t));
+  }
+  const Trial& best = trials[0].inverted != trials[1].inverted ? (trials[0].inverted < trials[1].inverted ? trials[0] : trials[1])
+                      : trials[0].hausdorff <= trials[1].hausdorff                ? trials[0]
+                                                                                  : trials[1];
+  out = best.mesh;
+  report.inverted_corners_untangled = best.untangled;
+}
+
+}  // namespace
+
+Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& o) {
+  const auto t0 = Clock::now();
+  const auto stage = [&](const char* s) {
+    if (o.stage) o.stage(s);
+  };
+  Align_report r;
+  r.hexes_before = input.hexes.size();
+  r.sj_before = summarize_quality(input);
+
+  stage("features");
+  const Boundary_features features = detect_features(input, o.feature_angle);
+  r.feature_corners = features.corners;
+  r.feature_curve_vertices = features.curve_vertices;
+  Hex_map h;
+  Hex_mesh arrays = input;  // the builder may re-orient a wholly mirrored mesh
+  build_hex_map(arrays, h);
+  const std::string input_signature = signature(extract_singularity(h), false);
+  for (std::uint32_t v = 0; v < h.vertices.size(); ++v) {
+    std::uint32_t& flags = h.lcc.info_of_attribute<0>(h.vertices[v]).flags;
+    if (features.role[v] == Vertex_role::corner) flags |= feature_corner;
+    if (features.role[v] == Vertex_role::curve) flags |= on_feature_curve;
+  }
+
+  stage("removals");
+  const auto t1 = Clock::now();
+  const Removal_progress progress = [&](const Removal_step& s, std::size_t n) {
+    if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
+  };
+  Removal_trace trace;
+  if (o.search) {
+    Search_options so;
+    so.max_removals = o.max_removals;
+    so.alpha = o.alpha;
+    so.beam_width = o.beam_width;
+    so.max_collapses = o.max_collapses;
+    so.progress = progress;
+    trace = search_removals(h, so);
+  } else {
+    trace = remove_candidates(h, o.max_removals, o.alpha, progress);
+  }
+  r.seconds_removals = since(t1);
+  r.candidates_at_start = trace.candidates_at_start;
+  r.candidates_removed = trace.steps.size();
+  r.components_before = trace.components_before;
+  r.components_after = trace.components_after;
+  r.stopped = trace.stopped;
+  for (std::size_t i = 0; i < trace.steps.size(); ++i) {
+    const Removal_step& s = trace.steps[i];
+    r.steps.push_back({i + 1, s.width, s.hexes_after, s.components_after, s.weight});
+  }
+
+  output = export_hex_mesh(h);
+  const std::vector<std::uint32_t> origin = vertex_tags(h).origin;
+  if (o.optimize && !trace.steps.empty()) {
+    stage("geometry");
+    const auto t2 = Clock::now();
+    restore_geometry(input, features, origin, output, r);
+    r.seconds_geometry = since(t2);
+  }
+
+  stage("checks");
+  Hex_map check;
+  build_hex_map(output, check);  // throws if the arrays are no hex mesh
+  const Singularity_structure s = extract_singularity(check);
+  r.singularity_preserved = signature(s, false) == input_signature;
+  Base_complex bc;
+  extract_base_complex(check, s, bc);
+  r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
+  r.hexes_after = output.hexes.size();
+  r.sj_after = summarize_quality(output);
+  r.hausdorff_ratio = hausdorff_ratio(output, input);
+  r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
+                                   static_cast<double>(r.components_before)
+                             : 0.0;
+  r.seconds = since(t0);
+  return r;
+}
+
+}  // namespace hexcmap
