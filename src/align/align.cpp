@@ -58,12 +58,13 @@ std::vector<double> reference_scales(const Hex_mesh& input, const Hex_mesh& out,
 }
 
 /// Step 3 of align(): boundary and features back on the input; untangle
-/// with the boundary sliding on it (twice: without and with the coverage
-/// term, keeping the result with fewer inverted hexes, then the smaller
-/// Hausdorff distance), guarded smoothing; while hexes are still inverted,
+/// with the boundary sliding on it, without the coverage term and, if that
+/// leaves inverted hexes or misses `hausdorff_target`, with it too (keeping
+/// the result with fewer inverted hexes, then the smaller Hausdorff
+/// distance); guarded smoothing; while hexes are still inverted,
 /// untangle again with the boundary held, then sliding, smoothing after each.
 void restore_geometry(const Hex_mesh& input, const Boundary_features& features, const std::vector<std::uint32_t>& origin,
-                      Hex_mesh& out, Align_report& report) {
+                      double hausdorff_target, Hex_mesh& out, Align_report& report) {
   const Boundary_surface surface(input);
   const Feature_curves curves(input, features);
   std::vector<Vertex_role> role = output_roles(out, origin, features);
@@ -90,6 +91,7 @@ void restore_geometry(const Hex_mesh& input, const Boundary_features& features, 
   };
   std::vector<Trial> trials;
   for (const double coverage : {0.0, 3.0}) {
+    if (!trials.empty() && trials[0].inverted == 0 && trials[0].hausdorff <= hausdorff_target) break;
     Trial t{out};
     sliding.coverage_weight = coverage;
     const Untangle_report u = untangle(t.mesh, none, sliding);
@@ -103,7 +105,8 @@ void restore_geometry(const Hex_mesh& input, const Boundary_features& features, 
     t.hausdorff = hausdorff_ratio(t.mesh, input);
     trials.push_back(std::move(t));
   }
-  const Trial& best = trials[0].inverted != trials[1].inverted ? (trials[0].inverted < trials[1].inverted ? trials[0] : trials[1])
+  const Trial& best = trials.size() == 1                       ? trials[0]
+                      : trials[0].inverted != trials[1].inverted ? (trials[0].inverted < trials[1].inverted ? trials[0] : trials[1])
                       : trials[0].hausdorff <= trials[1].hausdorff                ? trials[0]
                                                                                   : trials[1];
   out = best.mesh;
@@ -168,7 +171,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   if (o.optimize && !trace.steps.empty()) {
     stage("geometry");
     const auto t2 = Clock::now();
-    restore_geometry(input, features, origin, output, r);
+    restore_geometry(input, features, origin, o.hausdorff_target, output, r);
     r.seconds_geometry = since(t2);
   }
 

@@ -1,4 +1,5 @@
-// hexcmap -- command-line tool.  Subcommands: info, convert, generate.
+// hexcmap -- command-line tool.  Subcommands: info, base-complex, sheets,
+// align, convert, generate.
 // Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
 // mesh, invalid map); 2 usage error.
 #include <unistd.h>
@@ -8,12 +9,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "hexcmap/align/align.h"
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/io.h"
@@ -240,6 +243,65 @@ void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s
   }
 }
 
+Json align_json(const std::string& in, const std::string& out, const Align_options& o, const Align_report& r) {
+  Json j;
+  j["file"] = in;
+  j["output"] = out;
+  j["order"] = o.search ? "search" : "greedy";
+  if (o.max_removals != std::numeric_limits<std::size_t>::max()) j["p"] = o.max_removals;
+  j["alpha"] = o.alpha;
+  j["hexes_before"] = r.hexes_before;
+  j["hexes_after"] = r.hexes_after;
+  j["candidates_at_start"] = r.candidates_at_start;
+  j["candidates_removed"] = r.candidates_removed;
+  j["components_before"] = r.components_before;
+  j["components_after"] = r.components_after;
+  j["ar"] = r.ar;
+  j["sj_before"] = {{"min", r.sj_before.min}, {"mean", r.sj_before.mean}};
+  j["sj_after"] = {{"min", r.sj_after.min}, {"mean", r.sj_after.mean}};
+  j["inverted_before"] = r.sj_before.inverted;
+  j["inverted_after"] = r.sj_after.inverted;
+  j["singularity_preserved"] = r.singularity_preserved;
+  j["components_confirmed"] = r.components_confirmed;
+  j["hausdorff_ratio"] = r.hausdorff_ratio;
+  j["feature_corners"] = r.feature_corners;
+  j["feature_curve_vertices"] = r.feature_curve_vertices;
+  Json steps = Json::array();
+  for (const auto& s : r.steps)
+    steps.push_back({{"width", s.width}, {"weight", s.weight}, {"hexes_after", s.hexes_after},
+                     {"components_after", s.components_after}});
+  j["steps"] = steps;
+  j["stopped"] = r.stopped;
+  j["seconds"] = r.seconds;
+  j["stage_seconds"] = {{"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}};
+  return j;
+}
+
+void print_align(std::ostream& o, const std::string& in, const std::string& out, const Align_options& opt,
+                 const Align_report& r) {
+  o << in << " -> " << out << " (" << (opt.search ? "search" : "greedy") << " order)\n";
+  o << "  hexes " << r.hexes_before << " -> " << r.hexes_after << "; candidates " << r.candidates_at_start
+    << " at start, " << r.candidates_removed << " removed";
+  if (!r.steps.empty()) {
+    o << " (widths";
+    for (const auto& s : r.steps) o << " " << s.width;
+    o << ")";
+  }
+  o << "\n  components " << r.components_before << " -> " << r.components_after << " (AR " << fixed(100 * r.ar, 0)
+    << "%)\n";
+  o << "  scaled Jacobian mean/min " << fixed(r.sj_before.mean, 3) << "/" << fixed(r.sj_before.min, 3) << " -> "
+    << fixed(r.sj_after.mean, 3) << "/" << fixed(r.sj_after.min, 3) << ", inverted hexes " << r.sj_after.inverted
+    << "\n";
+  o << "  singularity structure " << (r.singularity_preserved ? "kept" : "CHANGED") << ", components "
+    << (r.components_confirmed ? "confirmed" : "NOT confirmed") << " on the output; hausdorff ratio "
+    << fixed(r.hausdorff_ratio) << "\n";
+  o << "  boundary features: " << r.feature_corners << " corners, " << r.feature_curve_vertices
+    << " feature-curve vertices\n";
+  o << "  stopped: " << r.stopped << "\n";
+  o << "  time " << fixed(r.seconds, 2) << " s (removals " << fixed(r.seconds_removals, 2) << " s, geometry "
+    << fixed(r.seconds_geometry, 2) << " s)\n";
+}
+
 /// A subcommand reading one mesh, with the options every such command has.
 CLI::App* mesh_command(CLI::App& app, const char* name, const char* what, std::string& in,
                        bool& json, bool& progress) {
@@ -289,6 +351,26 @@ int main(int argc, char** argv) {
                               in, json, progress);
   sheets->add_option("--alpha", alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
 
+  Align_options align_options;
+  std::string order = "greedy", paraview;
+  bool no_optimize = false;
+  auto* align_cmd = mesh_command(app, "align",
+                                 "remove misaligned singularities (§4) and write the aligned mesh, with the "
+                                 "paper's Table 1 row",
+                                 in, json, progress);
+  align_cmd->add_option("-o,--output", out, "aligned mesh (.mesh or .vtk)")->required();
+  align_cmd->add_option("-p", align_options.max_removals, "remove at most N candidates (default: all)");
+  align_cmd->add_option("--alpha", align_options.alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
+  align_cmd->add_option("--order", order, "greedy (by W, the paper) or search (beam over removal orders)")
+      ->check(CLI::IsMember({"greedy", "search"}));
+  align_cmd->add_option("--beam", align_options.beam_width, "beam width of --order search (default 1)");
+  align_cmd->add_option("--budget", align_options.max_collapses, "trial collapses of --order search (default 400)");
+  align_cmd->add_option("--feature-angle", align_options.feature_angle,
+                        "dihedral angle (degrees) above which a boundary edge is a feature (default 35)");
+  align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
+  align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
+                                                "B-edges as lines with singular / valence");
+
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", in, "input mesh")->required();
   convert->add_option("OUT", out, "output mesh (.mesh or .vtk)")->required();
@@ -296,9 +378,11 @@ int main(int argc, char** argv) {
   std::string kind;
   std::vector<int> sizes;
   auto* gen = app.add_subcommand("generate", "write a generated mesh of known structure");
-  gen->add_option("KIND", kind, "grid NX NY NZ | column N S LAYERS | torus N S SEGMENTS")
+  gen->add_option("KIND", kind,
+                  "grid NX NY NZ | column N S LAYERS | torus N S SEGMENTS | pillow-pair W H OFFSET "
+                  "(two pillowed boxes OFFSET layers apart: a misaligned pair)")
       ->required()
-      ->check(CLI::IsMember({"grid", "column", "torus"}));
+      ->check(CLI::IsMember({"grid", "column", "torus", "pillow-pair"}));
   gen->add_option("SIZES", sizes, "three sizes")->required()->expected(3);
   gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
 
@@ -313,7 +397,8 @@ int main(int argc, char** argv) {
     if (*gen) {
       const Hex_mesh m = kind == "grid"     ? generate::grid(sizes[0], sizes[1], sizes[2])
                          : kind == "column" ? generate::singular_column(sizes[0], sizes[1], sizes[2])
-                                            : generate::singular_torus(sizes[0], sizes[1], sizes[2]);
+                         : kind == "torus"  ? generate::singular_torus(sizes[0], sizes[1], sizes[2])
+                                            : generate::offset_pillow_pair(sizes[0], sizes[1], sizes[2]);
       io::write_mesh(out, m);
       std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size()
                 << " hexes\n";
@@ -334,6 +419,30 @@ int main(int argc, char** argv) {
     const Stage_callback announce = [&](const std::string& stage) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
     };
+    if (*align_cmd) {
+      align_options.search = order == "search";
+      align_options.optimize = !no_optimize;
+      align_options.stage = [&](const std::string& stage) { announce(stage); };
+      align_options.progress = [&](const Align_step& s) {
+        std::cerr << "[hexcmap] removal " << s.removal << ": width " << s.width << ", W " << fixed(s.weight, 0)
+                  << " -> " << s.hexes_after << " hexes, " << s.components_after << " components ("
+                  << fixed(seconds_since(t0), 2) << " s)\n";
+      };
+      Hex_mesh aligned;
+      const Align_report r = align(l.mesh, aligned, align_options);
+      if (!r.singularity_preserved || !r.components_confirmed)  // never write what the checks refuse
+        return report(json, align_json(in, out, align_options, r),
+                      [&](std::ostream& o) { print_align(o, in, out, align_options, r); },
+                      in + ": the output failed its checks (singularity kept: " +
+                          (r.singularity_preserved ? "yes" : "no") + ", components confirmed: " +
+                          (r.components_confirmed ? "yes" : "no") + "); nothing written");
+      io::write_mesh(out, aligned);
+      if (!paraview.empty()) write_base_complex_vtk(paraview, aligned, analyze_base_complex(aligned));
+      if (r.sj_after.inverted > 0)
+        std::cerr << "hexcmap: warning: " << r.sj_after.inverted << " inverted hexes left in " << out << "\n";
+      return report(json, align_json(in, out, align_options, r),
+                    [&](std::ostream& o) { print_align(o, in, out, align_options, r); }, "");
+    }
     if (*sheets) {
       const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);
       return report(json, sheets_json(in, si), [&](std::ostream& o) { print_sheets(o, in, si); },

@@ -190,6 +190,86 @@ TEST_F(Cli, SheetsListsEverySheetWithItsStatus) {
   EXPECT_NE(text.out.find("3 base-complex sheets, 0 candidates"), std::string::npos) << text.out;
 }
 
+TEST_F(Cli, AlignRemovesAnOffsetPairAndTheWrittenMeshChecksOut) {
+  // Two pillowed boxes 2 layers apart (generate::offset_pillow_pair): 95
+  // components, 57 once aligned.
+  ASSERT_EQ(run("generate pillow-pair 2 5 2 -o " + path("pair.mesh")).status, 0);
+  const Cli_run r = run("align --json " + path("pair.mesh") + " -o " + path("aligned.mesh") + " --paraview " +
+                        path("aligned.vtk"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"hexes_before", "hexes_after", "candidates_removed", "components_before",
+                          "components_after", "ar", "sj_before", "sj_after", "singularity_preserved",
+                          "hausdorff_ratio", "seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["components_before"], 95);
+  EXPECT_EQ(j["components_after"], 57);
+  EXPECT_EQ(j["candidates_removed"], 2);
+  EXPECT_TRUE(j["singularity_preserved"].get<bool>());
+  EXPECT_EQ(j["inverted_after"], 0);
+  EXPECT_GE(j["sj_after"]["min"].get<double>(), 0.25);
+  EXPECT_LE(j["hausdorff_ratio"].get<double>(), 0.01);
+  EXPECT_NEAR(j["ar"].get<double>(), (95.0 - 57.0) / 95.0, 1e-12);
+  // A progress line per removal on stderr.
+  EXPECT_NE(r.err.find("removal 1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("removal 2:"), std::string::npos) << r.err;
+  // Re-read the written file: same singular curves, the components claimed.
+  const auto before = nlohmann::json::parse(run("info --json " + path("pair.mesh")).out);
+  const Cli_run info = run("info --json " + path("aligned.mesh"));
+  ASSERT_EQ(info.status, 0) << info.err;
+  const auto after = nlohmann::json::parse(info.out);
+  EXPECT_EQ(after["hexes"], j["hexes_after"]);
+  EXPECT_EQ(after["singular_curves_by_type"], before["singular_curves_by_type"]);
+  EXPECT_EQ(after["singular_nodes"], before["singular_nodes"]);
+  EXPECT_EQ(after["inverted"], 0);
+  const Cli_run bc = run("base-complex --json " + path("aligned.mesh"));
+  ASSERT_EQ(bc.status, 0) << bc.err;
+  EXPECT_EQ(nlohmann::json::parse(bc.out)["components"], 57);
+  std::ifstream vtk(path("aligned.vtk"));
+  std::stringstream text;
+  text << vtk.rdbuf();
+  EXPECT_NE(text.str().find("component"), std::string::npos);
+}
+
+TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
+  ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
+  const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));
+  ASSERT_EQ(zero.status, 0) << zero.err;
+  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("pair.mesh"));
+  const hexcmap::Hex_mesh b = hexcmap::io::read_mesh(path("same.mesh"));
+  EXPECT_EQ(a.hexes, b.hexes);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(nlohmann::json::parse(zero.out)["candidates_removed"], 0);
+  std::size_t last = 1u << 30;
+  for (int p = 0; p <= 3; ++p) {
+    const Cli_run r = run("align --json -p " + std::to_string(p) + " " + path("pair.mesh") + " -o " + path("p.mesh"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::size_t c = nlohmann::json::parse(r.out)["components_after"];
+    EXPECT_LE(c, last) << "p = " << p;
+    last = c;
+  }
+  EXPECT_EQ(last, 57u);
+}
+
+TEST_F(Cli, AlignSearchIsNeverWorseThanGreedy) {
+  ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
+  const Cli_run g = run("align --json " + path("pair.mesh") + " -o " + path("g.mesh"));
+  const Cli_run s = run("align --json --order search " + path("pair.mesh") + " -o " + path("s.mesh"));
+  ASSERT_EQ(g.status, 0) << g.err;
+  ASSERT_EQ(s.status, 0) << s.err;
+  EXPECT_EQ(nlohmann::json::parse(s.out)["order"], "search");
+  EXPECT_LE(nlohmann::json::parse(s.out)["components_after"], nlohmann::json::parse(g.out)["components_after"]);
+}
+
+TEST_F(Cli, AlignOnBadInputWritesNothing) {
+  std::ofstream(path("bad.mesh")) << "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n";
+  const Cli_run r = run("align " + path("bad.mesh") + " -o " + path("out.mesh"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.mesh"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.mesh")));
+  EXPECT_EQ(run("align " + path("bad.mesh")).status, 2);  // -o is required
+}
+
 TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("info").status, 2);

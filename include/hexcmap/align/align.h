@@ -12,8 +12,10 @@
 //  3. geometry: every vertex takes the role of the input vertex it descends
 //     from (Vertex_data::origin): feature-curve vertices are projected onto
 //     the input's feature edges, surface vertices onto its boundary; then
-//     untangle (boundary held) and guarded smoothing (corners fixed, curve
-//     and surface vertices slide);
+//     untangling (geometry/untangle.h) with the boundary sliding on the
+//     input, measured against the input's sizes, and guarded smoothing
+//     (corners fixed, curve and surface vertices slide); see
+//     restore_geometry in src/align/align.cpp for the fallbacks;
 //  4. checks on the output arrays, rebuilt from scratch: they build into a
 //     valid map, the singularity signature equals the input's, and the
 //     base-complex gives the components the loop reported.
@@ -44,6 +46,9 @@ struct Align_options {
   std::size_t max_collapses = 400;  ///< budget of the search
   double feature_angle = 35.0;     ///< degrees; see detect_features
   bool optimize = true;            ///< step 3 (off: positions as the collapse leaves them)
+  /// Step 3 tries a second untangling (with the coverage term) when the
+  /// first leaves inverted hexes or a Hausdorff ratio above this.
+  double hausdorff_target = 0.01;
   std::function<void(const Align_step&)> progress;  ///< after each removal
   std::function<void(const std::string&)> stage;    ///< at the start of each stage
 };
