@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The main job on a built-in example: build hexcmap, generate a hex mesh
-# with a valence-5 singular edge (a column of 5 sectors), report its
-# singularity structure and quality, and write a ParaView file.
+# with a known misaligned pair of singularities (two pillowed boxes two
+# layers apart), align it (remove the misalignment sheet by sheet), check
+# the written mesh with `info` and `base-complex`, and write ParaView files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh > /dev/null
 out=${1:-out}
 mkdir -p "$out"
-build/hexcmap generate column 5 3 6 -o "$out/column5.mesh"
-build/hexcmap info "$out/column5.mesh" -o "$out/column5-info.vtk"
-echo "ParaView: open $out/column5-info.vtk (colour by 'valence'; the lines are the singular curves)"
+build/hexcmap generate pillow-pair 2 5 2 -o "$out/pair.mesh"
+build/hexcmap base-complex "$out/pair.mesh" -o "$out/pair-base-complex.vtk"
+build/hexcmap align "$out/pair.mesh" -o "$out/pair-aligned.mesh" --paraview "$out/pair-aligned.vtk"
+build/hexcmap info "$out/pair-aligned.mesh" -o "$out/pair-aligned-info.vtk"
+echo "ParaView: open $out/pair-base-complex.vtk and $out/pair-aligned.vtk (colour by 'component';"
+echo "          the lines are the base-complex edges, 'singular' = 1 on singular curves)"
