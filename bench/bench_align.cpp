@@ -3,7 +3,7 @@
 // the acceptance of the alignment issue and the reference in
 // ../shared/data/README.md.
 //
-//   bench_align [--search [BEAM]] [-p N] [--feature-angle DEG] MESH ...
+//   bench_align [--search [BEAM]] [-p N] [--feature-angle DEG] [--target-hexes N] [--no-refine] MESH ...
 #include <cctype>
 #include <cstdio>
 #include <string>
@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
       options.feature_angle = std::stod(argv[++i]);
       continue;
     }
+    if (arg == "--target-hexes" && i + 1 < argc) {
+      options.target_hexes = std::stoul(argv[++i]);
+      continue;
+    }
+    if (arg == "--no-refine") {
+      options.refine = false;
+      continue;
+    }
     if (arg == "-p" && i + 1 < argc) {
       options.max_removals = std::stoul(argv[++i]);
       continue;
@@ -33,8 +41,8 @@ int main(int argc, char** argv) {
       const Hex_mesh mesh = io::read_mesh(arg);
       Hex_mesh out;
       const Align_report r = align(mesh, out, options);
-      std::printf("%s\n  hexes %zu -> %zu, removed %zu of %zu candidates, components %zu -> %zu (AR %.3f)\n", arg.c_str(),
-                  r.hexes_before, r.hexes_after, r.candidates_removed, r.candidates_at_start, r.components_before,
+      std::printf("%s\n  hexes %zu -> %zu (%zu after removals, %zu sheets split), removed %zu of %zu candidates, components %zu -> %zu (AR %.3f)\n", arg.c_str(),
+                  r.hexes_before, r.hexes_after, r.hexes_after_removals, r.sheets_split, r.candidates_removed, r.candidates_at_start, r.components_before,
                   r.components_after, r.ar);
       std::printf("  SJ min/mean %.4f/%.4f -> %.4f/%.4f, inverted %zu, hausdorff ratio %.4f, features %zu corners %zu curve\n",
                   r.sj_before.min, r.sj_before.mean, r.sj_after.min, r.sj_after.mean, r.sj_after.inverted,

@@ -19,6 +19,7 @@ add_executable(test_cmap
   base_complex/test_base_complex.cpp
   sheets/test_sheets.cpp
   collapse/test_collapse.cpp
+  collapse/test_refine.cpp
   geometry/test_boundary_surface.cpp
   geometry/test_features.cpp
   geometry/test_smooth.cpp

@@ -252,6 +252,8 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
   j["alpha"] = o.alpha;
   j["hexes_before"] = r.hexes_before;
   j["hexes_after"] = r.hexes_after;
+  j["hexes_after_removals"] = r.hexes_after_removals;
+  j["sheets_split"] = r.sheets_split;
   j["candidates_at_start"] = r.candidates_at_start;
   j["candidates_removed"] = r.candidates_removed;
   j["components_before"] = r.components_before;
@@ -273,14 +275,17 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
   j["steps"] = steps;
   j["stopped"] = r.stopped;
   j["seconds"] = r.seconds;
-  j["stage_seconds"] = {{"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}};
+  j["stage_seconds"] = {
+      {"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}, {"refinement", r.seconds_refinement}};
   return j;
 }
 
 void print_align(std::ostream& o, const std::string& in, const std::string& out, const Align_options& opt,
                  const Align_report& r) {
   o << in << " -> " << out << " (" << (opt.search ? "search" : "greedy") << " order)\n";
-  o << "  hexes " << r.hexes_before << " -> " << r.hexes_after << "; candidates " << r.candidates_at_start
+  o << "  hexes " << r.hexes_before << " -> " << r.hexes_after;
+  if (r.sheets_split) o << " (" << r.hexes_after_removals << " after the removals, " << r.sheets_split << " sheets split)";
+  o << "; candidates " << r.candidates_at_start
     << " at start, " << r.candidates_removed << " removed";
   if (!r.steps.empty()) {
     o << " (widths";
@@ -299,7 +304,7 @@ void print_align(std::ostream& o, const std::string& in, const std::string& out,
     << " feature-curve vertices\n";
   o << "  stopped: " << r.stopped << "\n";
   o << "  time " << fixed(r.seconds, 2) << " s (removals " << fixed(r.seconds_removals, 2) << " s, geometry "
-    << fixed(r.seconds_geometry, 2) << " s)\n";
+    << fixed(r.seconds_geometry, 2) << " s, refinement " << fixed(r.seconds_refinement, 2) << " s)\n";
 }
 
 /// A subcommand reading one mesh, with the options every such command has.
@@ -368,6 +373,10 @@ int main(int argc, char** argv) {
   align_cmd->add_option("--feature-angle", align_options.feature_angle,
                         "dihedral angle (degrees) above which a boundary edge is a feature (default 35)");
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
+  bool no_refine = false;
+  align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
+  align_cmd->add_option("--target-hexes", align_options.target_hexes,
+                        "hex count the refinement aims at when it runs (default: the input's)");
   align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
                                                 "B-edges as lines with singular / valence");
 
@@ -422,6 +431,7 @@ int main(int argc, char** argv) {
     if (*align_cmd) {
       align_options.search = order == "search";
       align_options.optimize = !no_optimize;
+      align_options.refine = !no_refine;
       align_options.stage = [&](const std::string& stage) { announce(stage); };
       align_options.progress = [&](const Align_step& s) {
         std::cerr << "[hexcmap] removal " << s.removal << ": width " << s.width << ", W " << fixed(s.weight, 0)

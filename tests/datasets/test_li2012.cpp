@@ -178,11 +178,10 @@ TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
 // `hexcmap align` (greedy) end to end: components, the singularity kept on
 // the output rebuilt from its arrays, and the geometry.  The acceptance
 // targets are min >= 0.25, mean >= 0.85, no inverted hex, Hausdorff ratio <=
-// 0.01.  Rod, Hanger and Joint meet all of them.  Fandisk and Bone are held
-// to what this version reaches (0.0110, 0.0103): on Fandisk the T = 2
-// removal leaves one quad strip where the input had a shallow groove of
-// three, a loss no placement can undo (README, limits).  Sculpture-A loses
-// 70% of its hexes to six wide collapses; its geometry is not checked here.
+// 0.01.  Fandisk (with the sheet splits of step 2b), Rod, Hanger and Joint
+// meet all of them.  Bone is held to what this version reaches (0.0103).
+// Sculpture-A loses 70% of its hexes to six wide collapses; its geometry is
+// not checked here (README, limits).
 TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
@@ -192,7 +191,7 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
     bool geometry;
     double hausdorff;
   };
-  const Row rows[] = {{"fandisk/fandisk.mesh", 30, true, 0.0115}, {"bone/bone.mesh", 48, true, 0.011},
+  const Row rows[] = {{"fandisk/fandisk.mesh", 30, true, 0.01},   {"bone/bone.mesh", 48, true, 0.011},
                       {"rod/rod.mesh", 33, true, 0.01},           {"hanger/hanger.mesh", 41, true, 0.01},
                       {"joint/joint.mesh", 63, true, 0.01},       {"sculpture/sculpture-A.mesh", 18, false, 0}};
   for (const Row& r : rows) {

@@ -27,8 +27,52 @@ TEST(Untangle, RandomlyTangledInteriorIsFreedWithTheBoundaryHeld) {
   EXPECT_GT(r.inverted_corners_before, 0u);
   EXPECT_EQ(r.inverted_corners_after, 0u);
   EXPECT_EQ(summarize_quality(m).inverted, 0u);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(m.points[v], before.points[v]);
+    }
+  }
+}
+
+TEST(Untangle, SlidingBoundaryStaysOnTheReferenceAndCornersStay) {
+  // A grid whose boundary vertices were pushed along their faces and off
+  // them: with sliding they end on the reference surface (or edges), the 8
+  // corners where they were, and nothing inverted.
+  const Hex_mesh reference = generate::grid(4, 4, 4);
+  Hex_mesh m = reference;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> shake(-0.3, 0.3);
+  for (auto& p : m.points)
+    for (double& x : p) x += shake(rng);
+  const Boundary_features f = detect_features(reference);
   for (std::size_t v = 0; v < m.points.size(); ++v)
-    if (fixed[v]) EXPECT_EQ(m.points[v], before.points[v]);
+    if (f.role[v] == Vertex_role::corner) m.points[v] = reference.points[v];
+  const Boundary_surface surface(reference);
+  const Feature_curves curves(reference, f);
+  Untangle_options o;
+  o.surface = &surface;
+  o.curves = &curves;
+  o.role = &f.role;
+  o.sliding_weight = 1000;
+  o.coverage_weight = 3;
+  const std::vector<char> none(m.points.size(), 0);
+  untangle(m, none, o);
+  EXPECT_EQ(summarize_quality(m).inverted, 0u);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (f.role[v] == Vertex_role::corner) {
+      EXPECT_EQ(m.points[v], reference.points[v]);
+    }
+    if (f.role[v] == Vertex_role::surface) {
+      EXPECT_LT(surface.distance(m.points[v]), 1e-9);
+    }
+    if (f.role[v] == Vertex_role::curve) {
+      const Point3 c = curves.closest_point(m.points[v]);
+      EXPECT_NEAR(c[0], m.points[v][0], 1e-9);
+      EXPECT_NEAR(c[1], m.points[v][1], 1e-9);
+      EXPECT_NEAR(c[2], m.points[v][2], 1e-9);
+    }
+  }
+  EXPECT_LT(hausdorff_ratio(m, reference), 1e-9);  // the same box again
 }
 
 TEST(Untangle, LeavesAGoodMeshGood) {

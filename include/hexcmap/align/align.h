@@ -9,6 +9,12 @@
 //     so that a collapse keeps corners and feature curves where they were;
 //  2. removals: greedy (remove_candidates) or the beam search
 //     (search_removals), at most `max_removals` (the paper's p);
+//  2b. refinement (collapse/refine.h), when the result of step 3 misses a
+//     geometry target: the most stretched hex sheets are split until the
+//     hex count is back near a target (default: the input's), as the
+//     paper's §5.2 discretizes to a target count; each split keeps the
+//     singularity structure and the components; step 3 runs again on the
+//     refined mesh and the better of the two results is kept;
 //  3. geometry: every vertex takes the role of the input vertex it descends
 //     from (Vertex_data::origin): feature-curve vertices are projected onto
 //     the input's feature edges, surface vertices onto its boundary; then
@@ -46,15 +52,26 @@ struct Align_options {
   std::size_t max_collapses = 400;  ///< budget of the search
   double feature_angle = 35.0;     ///< degrees; see detect_features
   bool optimize = true;            ///< step 3 (off: positions as the collapse leaves them)
-  /// Step 3 tries a second untangling (with the coverage term) when the
-  /// first leaves inverted hexes or a Hausdorff ratio above this.
-  double hausdorff_target = 0.01;
+  /// The geometry targets: step 3 tries a second untangling (with the
+  /// coverage term) when the first leaves inverted hexes or misses
+  /// `hausdorff_target`; step 2b is tried when the result misses one of
+  /// the three (and has no inverted hex), and kept when it does better.
+  double hausdorff_target = 0.01, sj_min_target = 0.25, sj_mean_target = 0.85;
+  /// Step 2b: split stretched hex sheets until the mesh has about
+  /// `target_hexes` hexes (0: as many as the input), never past 1.15 times
+  /// that; only sheets whose parallel edges are on average at least
+  /// `min_stretch` times the input's edge lengths there are split.
+  bool refine = true;
+  std::size_t target_hexes = 0;
+  double min_stretch = 1.25;
   std::function<void(const Align_step&)> progress;  ///< after each removal
   std::function<void(const std::string&)> stage;    ///< at the start of each stage
 };
 
 struct Align_report {
   std::size_t hexes_before = 0, hexes_after = 0;
+  std::size_t hexes_after_removals = 0;
+  std::size_t sheets_split = 0;  ///< by step 2b, in the result kept (0: not tried or not kept)
   std::size_t candidates_at_start = 0, candidates_removed = 0;
   std::size_t components_before = 0, components_after = 0;
   double ar = 0;  ///< (components_before - components_after) / components_before
@@ -66,7 +83,7 @@ struct Align_report {
   std::size_t inverted_corners_untangled = 0;
   std::vector<Align_step> steps;
   std::string stopped;  ///< why the removal loop ended
-  double seconds = 0, seconds_removals = 0, seconds_geometry = 0;
+  double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
 
 /// \pre `input` builds (build_hex_map throws Build_error otherwise)
