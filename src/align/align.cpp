@@ -100,6 +100,7 @@ Split_vertices refine_to_target(Hex_map& h, const std::vector<double>& input_len
   Split_vertices split;
   split.first = h.number_of_vertices();
   std::set<std::pair<std::uint32_t, std::uint32_t>> failed;  // a sheet by an edge's ends
+  const Refine_invariants invariants = refine_invariants(h);
   while (h.number_of_hexes() < target) {
     const Vertex_tags tags = vertex_tags(h);
     const Hex_mesh arrays = export_hex_mesh(h);
@@ -124,7 +125,7 @@ Split_vertices refine_to_target(Hex_map& h, const std::vector<double>& input_len
       if (stretch > best_stretch) best = &sheet, best_stretch = stretch, best_key = key;
     }
     if (!best) break;
-    const Refine_report r = refine_sheet(h, *best);
+    const Refine_report r = refine_sheet(h, *best, &invariants);
     if (!r.done) {
       failed.insert(best_key);
       continue;
@@ -274,12 +275,19 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     restore_geometry(input, features, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}},
                      input_lengths, o.hausdorff_target, output, r);
     r.seconds_geometry = since(t2);
-    // Step 2b only where the removals left the surface too coarse: the
-    // result is untangled but misses a target.  It is kept if it is better.
+    // Step 2b only where the result is untangled but misses a target: the
+    // removals left the surface too coarse.  Sheets are split in the
+    // restored geometry, which step 3 then restores again; the better
+    // result is kept.  (Where hexes stay inverted, splitting did not help
+    // in any measured case and costs minutes.)
     const Geometry_score plain = score(output, input, o);
     if (o.refine && plain.inverted == 0 && plain.misses > 0) {
       stage("refinement");
       const auto t3 = Clock::now();
+      for (std::size_t v = 0; v < h.vertices.size(); ++v) {
+        const Point3& p = output.points[v];
+        h.lcc.point_of_vertex_attribute(h.vertices[v]) = Map_point(p[0], p[1], p[2]);
+      }
       std::size_t splits = 0;
       const std::size_t target = o.target_hexes ? o.target_hexes : input.hexes.size();
       const Split_vertices split = refine_to_target(h, input_lengths, target, o.min_stretch, splits);

@@ -49,17 +49,19 @@ std::string refine_refusal(const Sheet& sheet) {
   return "";
 }
 
-Refine_report refine_sheet(Hex_map& map, const Sheet& sheet) {
+Refine_invariants refine_invariants(Hex_map& map) {
+  const Singularity_structure s = extract_singularity(map);
+  return {signature(s, false), count_cells(map).euler(), components_of(map, s)};
+}
+
+Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invariants* known) {
   Refine_report r;
   r.hexes_before = r.hexes_after = map.number_of_hexes();
   r.reason = refine_refusal(sheet);
   if (!r.reason.empty()) return r;
   const Hex_mesh before = export_hex_mesh(map);
   const Vertex_tags tags_before = vertex_tags(map);
-  const Singularity_structure s0 = extract_singularity(map);
-  const std::string sig = signature(s0, false);
-  const std::int64_t euler = count_cells(map).euler();
-  const std::size_t components = components_of(map, s0);
+  const Refine_invariants invariants = known ? *known : refine_invariants(map);
 
   Hex_mesh after = before;
   Vertex_tags tags = tags_before;
@@ -100,9 +102,10 @@ Refine_report refine_sheet(Hex_map& map, const Sheet& sheet) {
     build_hex_map(after, map);
     set_vertex_tags(map, tags);
     const Singularity_structure s1 = extract_singularity(map);
-    if (count_cells(map).euler() != euler) r.reason = "the Euler characteristic changed";
-    else if (signature(s1, false) != sig) r.reason = "the singularity structure changed";
-    else if (components_of(map, s1) != components) r.reason = "the number of base-complex components changed";
+    if (count_cells(map).euler() != invariants.euler) r.reason = "the Euler characteristic changed";
+    else if (signature(s1, false) != invariants.signature) r.reason = "the singularity structure changed";
+    else if (components_of(map, s1) != invariants.components)
+      r.reason = "the number of base-complex components changed";
   } catch (const Build_error& e) {
     r.reason = std::string("the split is not a hex mesh: ") + e.what();
   }

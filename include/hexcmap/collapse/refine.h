@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct Refine_report {
 ///       and the number of base-complex components unchanged.  Otherwise the
 ///       map is as before (rebuilt if it was changed) and `reason` says why.
 /// Dart handles into the map are stale afterwards either way.
-Refine_report refine_sheet(Hex_map& map, const Sheet& sheet);
+/// `known`, when given, holds the map's signature (without lengths), Euler
+/// characteristic and component count, to spare recomputing them.
+struct Refine_invariants {
+  std::string signature;
+  std::int64_t euler = 0;
+  std::size_t components = 0;
+};
+Refine_invariants refine_invariants(Hex_map& map);
+Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invariants* known = nullptr);
 
 }  // namespace hexcmap
