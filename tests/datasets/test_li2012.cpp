@@ -211,6 +211,49 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
   }
 }
 
+// --order search on Sculpture-A: 16 components (the paper's), and with the
+// sheet splits of step 2b the geometry meets every target.
+TEST(Li2012Align, SearchAlignmentOfSculptureAMeetsTheTargets) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const auto path = std::filesystem::path(root) / "2012 - All-Hex Meshing using Singularity-Restricted Field" /
+                    "sculpture/sculpture-A.mesh";
+  const Hex_mesh mesh = io::read_mesh(path.string());
+  Align_options o;
+  o.search = true;
+  Hex_mesh out;
+  const Align_report a = align(mesh, out, o);
+  EXPECT_LE(a.components_after, 16u);
+  EXPECT_TRUE(a.singularity_preserved);
+  EXPECT_TRUE(a.components_confirmed);
+  EXPECT_EQ(a.sj_after.inverted, 0u);
+  EXPECT_GE(a.sj_after.min, 0.25);
+  EXPECT_GE(a.sj_after.mean, 0.85);
+  EXPECT_LE(a.hausdorff_ratio, 0.01);
+}
+
+// The user's limit p on Fandisk: p = 0 leaves the mesh as it is, and the
+// components never increase with p (49, 40, 30).
+TEST(Li2012Align, LimitPOnFandisk) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const auto path = std::filesystem::path(root) / "2012 - All-Hex Meshing using Singularity-Restricted Field" /
+                    "fandisk/fandisk.mesh";
+  const Hex_mesh mesh = io::read_mesh(path.string());
+  const std::size_t expected[] = {49, 40, 30, 30};
+  for (std::size_t p = 0; p < 4; ++p) {
+    Align_options o;
+    o.max_removals = p;
+    Hex_mesh out;
+    const Align_report a = align(mesh, out, o);
+    EXPECT_EQ(a.components_after, expected[p]) << "p = " << p;
+    if (p == 0) {
+      EXPECT_EQ(out.hexes, mesh.hexes);
+      EXPECT_EQ(out.points, mesh.points);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Table1, Li2012, ::testing::ValuesIn(li2012),
                          [](const auto& info) {
                            std::string n = std::filesystem::path(info.param.file).stem().string();

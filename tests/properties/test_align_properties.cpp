@@ -1,0 +1,82 @@
+// RapidCheck properties of the whole alignment job (align/align.h) on
+// generated meshes under random rigid motions and relabelings: the output
+// always passes its own checks, never has more components than the input,
+// and the offset pillow pair is aligned with the geometry targets met.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "hexcmap/align/align.h"
+#include "hexcmap/cmap/build.h"
+#include "hexcmap/generate/generators.h"
+#include "hexcmap/io/io.h"
+
+namespace hexcmap {
+namespace {
+
+/// Writes a failing input where a shrunk counterexample can be looked at.
+void keep_counterexample(const Hex_mesh& m, const char* name) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  io::write_vtk(path.string(), m);
+  RC_LOG() << "input written to " << path.string() << "\n";
+}
+
+RC_GTEST_PROP(AlignProperties, OutputAlwaysPassesItsChecks, ()) {
+  Hex_mesh m;
+  switch (*rc::gen::inRange(0, 3)) {
+    case 0:
+      m = generate::singular_torus(*rc::gen::element(3, 5), *rc::gen::inRange(1, 3), *rc::gen::inRange(4, 7));
+      break;
+    case 1:
+      m = generate::singular_column(*rc::gen::element(3, 5, 6), *rc::gen::inRange(1, 3), *rc::gen::inRange(2, 5));
+      break;
+    default: {
+      const int k = *rc::gen::inRange(0, 3);
+      m = generate::offset_pillow_pair(*rc::gen::inRange(1, 3), *rc::gen::inRange(k + 1, k + 4), k);
+    }
+  }
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  Align_options o;
+  o.max_removals = *rc::gen::inRange<std::size_t>(0, 4);
+  Hex_mesh out;
+  const Align_report r = align(m, out, o);
+  if (!r.singularity_preserved || !r.components_confirmed || r.components_after > r.components_before)
+    keep_counterexample(m, "hexcmap_align_property.vtk");
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.components_confirmed);
+  RC_ASSERT(r.components_after <= r.components_before);
+  RC_ASSERT(r.candidates_removed <= o.max_removals);
+  Hex_map again;
+  build_hex_map(out, again);  // throws if the output is no hex mesh
+  if (o.max_removals == 0) {
+    RC_ASSERT(out.hexes == m.hexes);
+    RC_ASSERT(out.points == m.points);
+  }
+}
+
+RC_GTEST_PROP(AlignProperties, OffsetPillowPairIsAlignedWithGoodGeometry, ()) {
+  // h > 2k: the greedy order reaches the aligned count (generators.h).
+  const int k = *rc::gen::inRange(1, 3), w = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
+  Hex_mesh m = generate::offset_pillow_pair(w, h, k);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  Hex_mesh out;
+  const Align_report r = align(m, out);
+  if (r.components_after != 57 || r.sj_after.inverted > 0 || r.hausdorff_ratio > 0.01)
+    keep_counterexample(m, "hexcmap_align_pair.vtk");
+  RC_ASSERT(r.components_before == 95u);
+  RC_ASSERT(r.components_after == 57u);
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.sj_after.inverted == 0u);
+  RC_ASSERT(r.sj_after.min >= 0.25);
+  RC_ASSERT(r.hausdorff_ratio <= 0.01);
+}
+
+}  // namespace
+}  // namespace hexcmap
