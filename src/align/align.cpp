@@ -136,14 +136,33 @@ Split_vertices refine_to_target(Hex_map& h, const std::vector<double>& input_len
   return split;
 }
 
+/// How a geometry result compares with the targets: fewer inverted hexes
+/// first, then fewer targets missed, then the smaller Hausdorff ratio.
+struct Geometry_score {
+  std::size_t inverted = 0;
+  int misses = 0;
+  double hausdorff = 0;
+  bool better_than(const Geometry_score& o) const {
+    if (inverted != o.inverted) return inverted < o.inverted;
+    if (misses != o.misses) return misses < o.misses;
+    return hausdorff < o.hausdorff;
+  }
+};
+
+Geometry_score score(const Hex_mesh& out, const Hex_mesh& input, const Align_options& o) {
+  const Quality_summary q = summarize_quality(out);
+  Geometry_score g{q.inverted, 0, hausdorff_ratio(out, input)};
+  g.misses = (g.hausdorff > o.hausdorff_target) + (q.min < o.sj_min_target) + (q.mean < o.sj_mean_target);
+  return g;
+}
+
 /// Step 3 of align(): boundary and features back on the input; untangle
 /// with the boundary sliding on it, without the coverage term and, if that
 /// leaves inverted hexes or misses `hausdorff_target`, with it too (keeping
-/// the result with fewer inverted hexes, then the smaller Hausdorff
-/// distance); guarded smoothing; while hexes are still inverted,
+/// the better result by Geometry_score); guarded smoothing; while hexes are still inverted,
 /// untangle again with the boundary held, then sliding, smoothing after each.
 void restore_geometry(const Hex_mesh& input, const Boundary_features& features, const std::vector<std::uint32_t>& origin,
-                      const Split_vertices& split, const std::vector<double>& input_lengths, double hausdorff_target,
+                      const Split_vertices& split, const std::vector<double>& input_lengths, const Align_options& o,
                       Hex_mesh& out, Align_report& report) {
   const Boundary_surface surface(input);
   const Feature_curves curves(input, features);
@@ -166,51 +185,28 @@ void restore_geometry(const Hex_mesh& input, const Boundary_features& features, 
 
   struct Trial {
     Hex_mesh mesh;
-    std::size_t inverted = 0, untangled = 0;
-    double hausdorff = 0;
+    Geometry_score score;
+    std::size_t untangled = 0;
   };
   std::vector<Trial> trials;
   for (const double coverage : {0.0, 3.0}) {
-    if (!trials.empty() && trials[0].inverted == 0 && trials[0].hausdorff <= hausdorff_target) break;
-    Trial t{out};
+    if (!trials.empty() && trials[0].score.inverted == 0 && trials[0].score.hausdorff <= o.hausdorff_target) break;
+    Trial t{out, {}, 0};
     sliding.coverage_weight = coverage;
     const Untangle_report u = untangle(t.mesh, none, sliding);
     t.untangled = u.inverted_corners_before - std::min(u.inverted_corners_before, u.inverted_corners_after);
-    t.inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+    std::size_t inverted = smooth(t.mesh, surface, curves, role).after.inverted;
     sliding.coverage_weight = 0;
-    for (int round = 0; round < 2 && t.inverted > 0; ++round) {
+    for (int round = 0; round < 2 && inverted > 0; ++round) {
       untangle(t.mesh, round == 0 ? boundary : none, sliding);
-      t.inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+      inverted = smooth(t.mesh, surface, curves, role).after.inverted;
     }
-    t.hausdorff = hausdorff_ratio(t.mesh, input);
+    t.score = score(t.mesh, input, o);
     trials.push_back(std::move(t));
   }
-  const Trial& best = trials.size() == 1                       ? trials[0]
-                      : trials[0].inverted != trials[1].inverted ? (trials[0].inverted < trials[1].inverted ? trials[0] : trials[1])
-                      : trials[0].hausdorff <= trials[1].hausdorff                ? trials[0]
-                                                                                  : trials[1];
+  const Trial& best = trials.size() > 1 && trials[1].score.better_than(trials[0].score) ? trials[1] : trials[0];
   out = best.mesh;
   report.inverted_corners_untangled = best.untangled;
-}
-
-/// How a geometry result compares with the targets: fewer inverted hexes
-/// first, then fewer targets missed, then the smaller Hausdorff ratio.
-struct Geometry_score {
-  std::size_t inverted = 0;
-  int misses = 0;
-  double hausdorff = 0;
-  bool better_than(const Geometry_score& o) const {
-    if (inverted != o.inverted) return inverted < o.inverted;
-    if (misses != o.misses) return misses < o.misses;
-    return hausdorff < o.hausdorff;
-  }
-};
-
-Geometry_score score(const Hex_mesh& out, const Hex_mesh& input, const Align_options& o) {
-  const Quality_summary q = summarize_quality(out);
-  Geometry_score g{q.inverted, 0, hausdorff_ratio(out, input)};
-  g.misses = (g.hausdorff > o.hausdorff_target) + (q.min < o.sj_min_target) + (q.mean < o.sj_mean_target);
-  return g;
 }
 
 }  // namespace
@@ -273,7 +269,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     const auto t2 = Clock::now();
     const std::vector<double> input_lengths = input_edge_lengths(input);
     restore_geometry(input, features, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}},
-                     input_lengths, o.hausdorff_target, output, r);
+                     input_lengths, o, output, r);
     r.seconds_geometry = since(t2);
     // Step 2b only where the result is untangled but misses a target: the
     // removals left the surface too coarse.  Sheets are split in the
@@ -294,7 +290,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
       if (splits > 0) {
         Hex_mesh refined = export_hex_mesh(h);
         Align_report rr = r;
-        restore_geometry(input, features, vertex_tags(h).origin, split, input_lengths, o.hausdorff_target, refined, rr);
+        restore_geometry(input, features, vertex_tags(h).origin, split, input_lengths, o, refined, rr);
         if (score(refined, input, o).better_than(plain)) {
           output = std::move(refined);
           r.inverted_corners_untangled = rr.inverted_corners_untangled;
