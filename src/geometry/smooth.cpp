@@ -101,32 +101,4 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   return r;
 }
 
-void relax_boundary(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<Vertex_role>& role,
-                    int iterations, double step) {
-  std::vector<std::vector<std::uint32_t>> neighbours(mesh.points.size());
-  for (const auto& q : boundary_quads(mesh))
-    for (int i = 0; i < 4; ++i) {
-      neighbours[q[i]].push_back(q[(i + 1) % 4]);
-      neighbours[q[(i + 1) % 4]].push_back(q[i]);
-    }
-  for (auto& n : neighbours) {
-    std::sort(n.begin(), n.end());
-    n.erase(std::unique(n.begin(), n.end()), n.end());
-  }
-  std::vector<Point3> next = mesh.points;
-  for (int it = 0; it < iterations; ++it) {
-    for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
-      if (role[v] != Vertex_role::surface || neighbours[v].empty()) continue;
-      Point3 avg{0, 0, 0};
-      for (const auto n : neighbours[v])
-        for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
-      Point3 p;
-      for (int k = 0; k < 3; ++k) p[k] = (1 - step) * mesh.points[v][k] + step * avg[k];
-      next[v] = surface.closest_point(p);
-    }
-    mesh.points.swap(next);
-    next = mesh.points;
-  }
-}
-
 }  // namespace hexcmap

@@ -6,23 +6,15 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
-#include <filesystem>
 #include <random>
 
 #include "hexcmap/align/align.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/generate/generators.h"
-#include "hexcmap/io/io.h"
+#include "test_support.h"
 
 namespace hexcmap {
 namespace {
-
-/// Writes a failing input where a shrunk counterexample can be looked at.
-void keep_counterexample(const Hex_mesh& m, const char* name) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  io::write_vtk(path.string(), m);
-  RC_LOG() << "input written to " << path.string() << "\n";
-}
 
 RC_GTEST_PROP(AlignProperties, OutputAlwaysPassesItsChecks, ()) {
   Hex_mesh m;
@@ -45,8 +37,9 @@ RC_GTEST_PROP(AlignProperties, OutputAlwaysPassesItsChecks, ()) {
   o.max_removals = *rc::gen::inRange<std::size_t>(0, 4);
   Hex_mesh out;
   const Align_report r = align(m, out, o);
-  if (!r.singularity_preserved || !r.components_confirmed || r.components_after > r.components_before)
-    keep_counterexample(m, "hexcmap_align_property.vtk");
+  test::or_write_counterexample(r.singularity_preserved && r.components_confirmed &&
+                                    r.components_after <= r.components_before,
+                                m, "hexcmap_align_property.vtk");
   RC_ASSERT(r.singularity_preserved);
   RC_ASSERT(r.components_confirmed);
   RC_ASSERT(r.components_after <= r.components_before);
@@ -68,8 +61,9 @@ RC_GTEST_PROP(AlignProperties, OffsetPillowPairIsAlignedWithGoodGeometry, ()) {
   generate::random_relabeling(m, rng);
   Hex_mesh out;
   const Align_report r = align(m, out);
-  if (r.components_after != 57 || r.sj_after.inverted > 0 || r.hausdorff_ratio > 0.01)
-    keep_counterexample(m, "hexcmap_align_pair.vtk");
+  test::or_write_counterexample(r.components_after == 57 && r.sj_after.inverted == 0 && r.sj_after.min >= 0.25 &&
+                                    r.hausdorff_ratio <= 0.01,
+                                m, "hexcmap_align_pair.vtk");
   RC_ASSERT(r.components_before == 95u);
   RC_ASSERT(r.components_after == 57u);
   RC_ASSERT(r.singularity_preserved);

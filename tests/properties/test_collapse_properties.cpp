@@ -15,6 +15,7 @@
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/vtk.h"
+#include "test_support.h"
 
 namespace hexcmap {
 namespace {
@@ -49,15 +50,15 @@ RC_GTEST_PROP(CollapseProperties, CollapsesKeepInvariantsOrChangeNothing, ()) {
     const Hex_mesh before = export_hex_mesh(h);
     const std::size_t hexes = h.number_of_hexes(), removed = sheets[pick].hexes.size();
     const Collapse_report r = collapse_sheet(h, sheets[pick]);
-    RC_ASSERT(check_validity(h, nullptr, true).ok());
-    RC_ASSERT(count_cells(h).euler() == euler);
-    RC_ASSERT(signature(extract_singularity(h), false) == sig);
+    const auto kept = [&before](bool ok) { return test::or_write_counterexample(ok, before, "hexcmap_collapse.vtk"); };
+    RC_ASSERT(kept(check_validity(h, nullptr, true).ok()));
+    RC_ASSERT(kept(count_cells(h).euler() == euler));
+    RC_ASSERT(kept(signature(extract_singularity(h), false) == sig));
     if (r.done) {
-      RC_ASSERT(h.number_of_hexes() + removed == hexes);
+      RC_ASSERT(kept(h.number_of_hexes() + removed == hexes));
     } else {
       const Hex_mesh after = export_hex_mesh(h);  // untouched
-      RC_ASSERT(after.hexes == before.hexes);
-      RC_ASSERT(after.points == before.points);
+      RC_ASSERT(kept(after.hexes == before.hexes && after.points == before.points));
     }
   }
 }
@@ -103,11 +104,7 @@ RC_GTEST_PROP(CollapseProperties, GreedyRemovalAlignsAnOffsetPillowPair, ()) {
   generate::random_relabeling(m, rng);
   generate::random_hex_frames(m, rng);
   const auto dump_on_failure = [&m](bool ok) {
-    if (ok) return true;
-    const std::string path = (std::filesystem::temp_directory_path() / "hexcmap_offset_pillow_pair.vtk").string();
-    io::write_vtk(path, m);
-    RC_LOG() << "counterexample written to " << path << "\n";
-    return false;
+    return test::or_write_counterexample(ok, m, "hexcmap_offset_pillow_pair.vtk");
   };
   Hex_map hm;
   build_hex_map(m, hm);

@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <iostream>
 #include <string>
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/io/vtk.h"
 
 #include <random>
 
@@ -64,5 +67,16 @@ struct Complex {
     extract_base_complex(h, s, bc);
   }
 };
+
+/// For properties: when `ok` is false, writes `mesh` (the failing case's
+/// input; after shrinking, the smallest one) as VTK to the temporary folder
+/// under `name`, says where on stderr, and returns false.
+inline bool or_write_counterexample(bool ok, const Hex_mesh& mesh, const std::string& name) {
+  if (ok) return true;
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  io::write_vtk(path, mesh);
+  std::cerr << "counterexample written to " << path << "\n";
+  return false;
+}
 
 }  // namespace hexcmap::test

@@ -39,13 +39,4 @@ struct Smoothing_report {
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Smoothing_options& options = {});
 
-/// Tangential relaxation of the boundary: `iterations` Jacobi passes in
-/// which every surface vertex moves by `step` toward the mean of its
-/// boundary-quad neighbours and is projected back onto `surface`; corners
-/// and curve vertices stay.  It evens out boundary vertices that a collapse
-/// left crowded on one side, unguarded: untangle the interior afterwards.
-/// \pre role.size() == mesh.points.size()
-void relax_boundary(Hex_mesh& mesh, const Boundary_surface& surface, const std::vector<Vertex_role>& role,
-                    int iterations = 20, double step = 0.5);
-
 }  // namespace hexcmap
