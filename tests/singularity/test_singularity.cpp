@@ -69,14 +69,14 @@ TEST_P(ColumnTest, KnownStructure) {
   if (n == 4) {
     EXPECT_EQ(s.histogram.count("I4"), 0u);
   } else {
-    EXPECT_EQ(s.histogram.at("I" + std::to_string(n)), static_cast<std::size_t>(layers));
+    EXPECT_EQ(s.histogram.at(std::string("I") += std::to_string(n)), static_cast<std::size_t>(layers));
   }
   EXPECT_EQ(s.histogram.at("B1"), B1);
   EXPECT_EQ(s.open_curves, static_cast<std::size_t>(3 * n + (n == 4 ? 0 : 1)));
   EXPECT_EQ(s.singular_nodes, static_cast<std::size_t>(2 * n + (n == 4 ? 0 : 2)));
   EXPECT_EQ(s.closed_curves, 0u);
   if (n != 4) {
-    EXPECT_EQ(s.curves_by_type.at("I" + std::to_string(n) + " open"), 1u);
+    EXPECT_EQ(s.curves_by_type.at(std::string("I") += std::to_string(n) + " open"), 1u);
     // The axis curve runs through all layers.
     for (auto [e, end] = boost::edges(s.graph); e != end; ++e) {
       if (!s.graph[*e].type.boundary) {
@@ -132,7 +132,7 @@ TEST(Singularity, TorusHasClosedRingsAndNoNode) {
     EXPECT_EQ(s.singular_nodes, 0u);
     EXPECT_EQ(s.open_curves, 0u);
     EXPECT_EQ(s.closed_curves, static_cast<std::size_t>(n + 1));
-    EXPECT_EQ(s.histogram.at("I" + std::to_string(n)), 6u);
+    EXPECT_EQ(s.histogram.at(std::string("I") += std::to_string(n)), 6u);
     EXPECT_EQ(s.histogram.at("B1"), 6u * n);
     EXPECT_EQ(boost::num_vertices(s.graph), static_cast<std::size_t>(n + 1));  // ring anchors
     for (auto [e, end] = boost::edges(s.graph); e != end; ++e) {
