@@ -271,6 +271,7 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
   Removal_trace trace;
   // Candidates whose collapse failed, by their hexes (ids survive a rebuild).
   std::set<std::vector<std::uint32_t>> failed;
+  std::size_t reported = 0;  // removals already passed to `progress`
   for (;;) {
     const Singularity_structure s = extract_singularity(h);
     Base_complex bc;
@@ -279,10 +280,12 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
       trace.stopped = "base-complex: " + bc.error;
       break;
     }
-    if (trace.steps.empty()) trace.components_before = bc.components;
-    else {
+    if (trace.steps.empty()) {
+      trace.components_before = bc.components;
+    } else if (reported < trace.steps.size()) {  // once per removal, not per rolled-back retry
       trace.steps.back().components_after = bc.components;
-      if (progress) progress(trace.steps.back(), trace.steps.size());
+      reported = trace.steps.size();
+      if (progress) progress(trace.steps.back(), reported);
     }
     trace.components_after = bc.components;
     if (trace.steps.size() >= max_removals) {

@@ -210,9 +210,16 @@ TEST_F(Cli, AlignRemovesAnOffsetPairAndTheWrittenMeshChecksOut) {
   EXPECT_GE(j["sj_after"]["min"].get<double>(), 0.25);
   EXPECT_LE(j["hausdorff_ratio"].get<double>(), 0.01);
   EXPECT_NEAR(j["ar"].get<double>(), (95.0 - 57.0) / 95.0, 1e-12);
-  // A progress line per removal on stderr.
-  EXPECT_NE(r.err.find("removal 1:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("removal 2:"), std::string::npos) << r.err;
+  // A progress line per removal on stderr, each once (the loop retries
+  // refused candidates after the last removal: they print nothing).
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = r.err.find(what); at != std::string::npos; at = r.err.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("removal 1:"), 1u) << r.err;
+  EXPECT_EQ(count("removal 2:"), 1u) << r.err;
+  EXPECT_EQ(count("removal 3:"), 0u) << r.err;
   // Re-read the written file: same singular curves, the components claimed.
   const auto before = nlohmann::json::parse(run("info --json " + path("pair.mesh")).out);
   const Cli_run info = run("info --json " + path("aligned.mesh"));
