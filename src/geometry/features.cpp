@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include <CGAL/AABB_segment_primitive.h>
@@ -56,7 +57,7 @@ Boundary_features detect_features(const Hex_mesh& mesh, double angle_degrees, do
   for (const auto& h : mesh.hexes)
     for (const auto& he : hex_edges)
       if (const auto it = edges.find(edge_key(h[he[0]], h[he[1]])); it != edges.end()) ++it->second.hexes;
-  const double cos_sharp = std::cos(angle_degrees * M_PI / 180.0);
+  const double cos_sharp = std::cos(angle_degrees * std::numbers::pi / 180.0);
   std::vector<std::vector<std::uint32_t>> feature_neighbours(mesh.points.size());
   for (const auto& [key, e] : edges) {
     const bool sharp = e.hexes != 2 || (e.quads == 2 && dot(e.n[0], e.n[1]) < cos_sharp);
@@ -66,7 +67,7 @@ Boundary_features detect_features(const Hex_mesh& mesh, double angle_degrees, do
     feature_neighbours[e.b].push_back(e.a);
   }
   std::sort(f.edges.begin(), f.edges.end());  // independent of hashing order
-  const double cos_turn = std::cos(corner_degrees * M_PI / 180.0);
+  const double cos_turn = std::cos(corner_degrees * std::numbers::pi / 180.0);
   for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
     const auto& n = feature_neighbours[v];
     if (n.empty()) continue;
