@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
-#include <cmath>
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
@@ -11,6 +11,7 @@
 #include "hexcmap/collapse/refine.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
 #include "hexcmap/singularity/singularity.h"
@@ -49,11 +50,7 @@ std::vector<Vertex_role> output_roles(const Hex_mesh& out, const std::vector<std
       const Point3 &p = out.points[v], &pa = out.points[a], &pb = out.points[b];
       role[v] = Vertex_role::surface;
       if (on_curve(a) && on_curve(b) && !curves.empty()) {
-        const Point3 c = curves.closest_point(p);
-        const auto d2 = [](const Point3& x, const Point3& y) {
-          return (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
-        };
-        if (d2(c, p) <= 0.04 * d2(pa, pb)) role[v] = Vertex_role::curve;
+        if (squared_distance(curves.closest_point(p), p) <= 0.04 * squared_distance(pa, pb)) role[v] = Vertex_role::curve;
       }
     }
     if (!on_boundary[v]) role[v] = Vertex_role::interior;
@@ -67,8 +64,7 @@ std::vector<double> input_edge_lengths(const Hex_mesh& input) {
   std::vector<double> length(input.points.size(), 0.0), count(input.points.size(), 0.0);
   for (const auto& hv : input.hexes)
     for (const auto& e : hex_edges) {
-      const Point3 &a = input.points[hv[e[0]]], &b = input.points[hv[e[1]]];
-      const double l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      const double l = distance(input.points[hv[e[0]]], input.points[hv[e[1]]]);
       for (const auto v : {hv[e[0]], hv[e[1]]}) length[v] += l, count[v] += 1;
     }
   for (std::size_t v = 0; v < length.size(); ++v)
@@ -116,10 +112,8 @@ Split_vertices refine_to_target(Hex_map& h, const std::vector<double>& input_len
       double stretch = 0;
       for (const Dart e : sheet.edges) {
         const std::uint32_t a = vertex_id(h.lcc, e), b = vertex_id(h.lcc, h.lcc.beta(e, 1));
-        const Point3 &pa = arrays.points[a], &pb = arrays.points[b];
-        const double l = std::sqrt((pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
-                                   (pa[2] - pb[2]) * (pa[2] - pb[2]));
-        stretch += l / (0.5 * (input_lengths[tags.origin[a]] + input_lengths[tags.origin[b]]));
+        const double reference = 0.5 * (input_lengths[tags.origin[a]] + input_lengths[tags.origin[b]]);
+        stretch += distance(arrays.points[a], arrays.points[b]) / reference;
       }
       stretch /= static_cast<double>(sheet.edges.size());
       if (stretch > best_stretch) best = &sheet, best_stretch = stretch, best_key = key;
@@ -136,40 +130,50 @@ Split_vertices refine_to_target(Hex_map& h, const std::vector<double>& input_len
   return split;
 }
 
-/// How a geometry result compares with the targets: fewer inverted hexes
+/// What the geometry step measures against, built once from the input.
+struct Reference {
+  const Hex_mesh& mesh;
+  const Boundary_features& features;
+  Boundary_surface surface;
+  Feature_curves curves;
+  std::vector<double> edge_lengths;  ///< per input vertex (input_edge_lengths)
+  Reference(const Hex_mesh& m, const Boundary_features& f)
+      : mesh(m), features(f), surface(m), curves(m, f), edge_lengths(input_edge_lengths(m)) {}
+};
+
+/// A geometry result against the targets; compared by fewer inverted hexes
 /// first, then fewer targets missed, then the smaller Hausdorff ratio.
 struct Geometry_score {
-  std::size_t inverted = 0;
+  Quality_summary quality;
   int misses = 0;
   double hausdorff = 0;
   bool better_than(const Geometry_score& o) const {
-    if (inverted != o.inverted) return inverted < o.inverted;
+    if (quality.inverted != o.quality.inverted) return quality.inverted < o.quality.inverted;
     if (misses != o.misses) return misses < o.misses;
     return hausdorff < o.hausdorff;
   }
 };
 
-Geometry_score score(const Hex_mesh& out, const Hex_mesh& input, const Align_options& o) {
-  const Quality_summary q = summarize_quality(out);
-  Geometry_score g{q.inverted, 0, hausdorff_ratio(out, input)};
-  g.misses = (g.hausdorff > o.hausdorff_target) + (q.min < o.sj_min_target) + (q.mean < o.sj_mean_target);
+Geometry_score score(const Hex_mesh& out, const Reference& ref, const Align_options& o) {
+  Geometry_score g{summarize_quality(out), 0, hausdorff_ratio(out, ref.surface)};
+  g.misses = (g.hausdorff > o.hausdorff_target) + (g.quality.min < o.sj_min_target) + (g.quality.mean < o.sj_mean_target);
   return g;
 }
 
 /// Step 3 of align(): boundary and features back on the input; untangle
 /// with the boundary sliding on it, without the coverage term and, if that
 /// leaves inverted hexes or misses `hausdorff_target`, with it too (keeping
-/// the better result by Geometry_score); guarded smoothing; while hexes are still inverted,
-/// untangle again with the boundary held, then sliding, smoothing after each.
-void restore_geometry(const Hex_mesh& input, const Boundary_features& features, const std::vector<std::uint32_t>& origin,
-                      const Split_vertices& split, const std::vector<double>& input_lengths, const Align_options& o,
-                      Hex_mesh& out, Align_report& report) {
-  const Boundary_surface surface(input);
-  const Feature_curves curves(input, features);
-  std::vector<Vertex_role> role = output_roles(out, origin, features, split, curves);
+/// the better result by Geometry_score); guarded smoothing; while hexes are
+/// still inverted, untangle again with the boundary held, then sliding,
+/// smoothing after each.  Returns the score of the result left in `out`.
+Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uint32_t>& origin,
+                                const Split_vertices& split, const Align_options& o, Hex_mesh& out) {
+  const Boundary_surface& surface = ref.surface;
+  const Feature_curves& curves = ref.curves;
+  std::vector<Vertex_role> role = output_roles(out, origin, ref.features, split, curves);
   for (std::size_t v = 0; v < role.size(); ++v) {
     if (role[v] == Vertex_role::curve && curves.empty()) role[v] = Vertex_role::surface;
-    if (role[v] == Vertex_role::corner) out.points[v] = input.points[origin[v]];
+    if (role[v] == Vertex_role::corner) out.points[v] = ref.mesh.points[origin[v]];
     if (role[v] == Vertex_role::curve) out.points[v] = curves.closest_point(out.points[v]);
     if (role[v] == Vertex_role::surface) out.points[v] = surface.closest_point(out.points[v]);
   }
@@ -178,7 +182,7 @@ void restore_geometry(const Hex_mesh& input, const Boundary_features& features, 
   sliding.curves = &curves;
   sliding.role = &role;
   sliding.sliding_weight = 1000;
-  sliding.hex_scale = reference_scales(input_lengths, out, origin);
+  sliding.hex_scale = reference_scales(ref.edge_lengths, out, origin);
   const std::vector<char> none(role.size(), 0);
   std::vector<char> boundary(role.size(), 0);
   for (std::size_t v = 0; v < role.size(); ++v) boundary[v] = role[v] != Vertex_role::interior;
@@ -186,27 +190,26 @@ void restore_geometry(const Hex_mesh& input, const Boundary_features& features, 
   struct Trial {
     Hex_mesh mesh;
     Geometry_score score;
-    std::size_t untangled = 0;
   };
   std::vector<Trial> trials;
   for (const double coverage : {0.0, 3.0}) {
-    if (!trials.empty() && trials[0].score.inverted == 0 && trials[0].score.hausdorff <= o.hausdorff_target) break;
-    Trial t{out, {}, 0};
+    if (!trials.empty() && trials[0].score.quality.inverted == 0 && trials[0].score.hausdorff <= o.hausdorff_target)
+      break;
+    Trial t{out, {}};
     sliding.coverage_weight = coverage;
-    const Untangle_report u = untangle(t.mesh, none, sliding);
-    t.untangled = u.inverted_corners_before - std::min(u.inverted_corners_before, u.inverted_corners_after);
+    untangle(t.mesh, none, sliding);
     std::size_t inverted = smooth(t.mesh, surface, curves, role).after.inverted;
     sliding.coverage_weight = 0;
     for (int round = 0; round < 2 && inverted > 0; ++round) {
       untangle(t.mesh, round == 0 ? boundary : none, sliding);
       inverted = smooth(t.mesh, surface, curves, role).after.inverted;
     }
-    t.score = score(t.mesh, input, o);
+    t.score = score(t.mesh, ref, o);
     trials.push_back(std::move(t));
   }
-  const Trial& best = trials.size() > 1 && trials[1].score.better_than(trials[0].score) ? trials[1] : trials[0];
-  out = best.mesh;
-  report.inverted_corners_untangled = best.untangled;
+  Trial& best = trials.size() > 1 && trials[1].score.better_than(trials[0].score) ? trials[1] : trials[0];
+  out = std::move(best.mesh);
+  return best.score;
 }
 
 }  // namespace
@@ -264,20 +267,19 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
 
   r.hexes_after_removals = h.number_of_hexes();
   output = export_hex_mesh(h);
+  std::optional<Geometry_score> result;  // of the geometry step, when it ran
   if (o.optimize && !trace.steps.empty()) {
     stage("geometry");
     const auto t2 = Clock::now();
-    const std::vector<double> input_lengths = input_edge_lengths(input);
-    restore_geometry(input, features, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}},
-                     input_lengths, o, output, r);
+    const Reference ref(input, features);
+    result = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, output);
     r.seconds_geometry = since(t2);
     // Step 2b only where the result is untangled but misses a target: the
     // removals left the surface too coarse.  Sheets are split in the
     // restored geometry, which step 3 then restores again; the better
     // result is kept.  (Where hexes stay inverted, splitting did not help
     // in any measured case and costs minutes.)
-    const Geometry_score plain = score(output, input, o);
-    if (o.refine && plain.inverted == 0 && plain.misses > 0) {
+    if (o.refine && result->quality.inverted == 0 && result->misses > 0) {
       stage("refinement");
       const auto t3 = Clock::now();
       for (std::size_t v = 0; v < h.vertices.size(); ++v) {
@@ -286,14 +288,13 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
       }
       std::size_t splits = 0;
       const std::size_t target = o.target_hexes ? o.target_hexes : input.hexes.size();
-      const Split_vertices split = refine_to_target(h, input_lengths, target, o.min_stretch, splits);
+      const Split_vertices split = refine_to_target(h, ref.edge_lengths, target, o.min_stretch, splits);
       if (splits > 0) {
         Hex_mesh refined = export_hex_mesh(h);
-        Align_report rr = r;
-        restore_geometry(input, features, vertex_tags(h).origin, split, input_lengths, o, refined, rr);
-        if (score(refined, input, o).better_than(plain)) {
+        const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, split, o, refined);
+        if (g.better_than(*result)) {
           output = std::move(refined);
-          r.inverted_corners_untangled = rr.inverted_corners_untangled;
+          result = g;
           r.sheets_split = splits;
         }
       }
@@ -310,8 +311,8 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   extract_base_complex(check, s, bc);
   r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
   r.hexes_after = output.hexes.size();
-  r.sj_after = summarize_quality(output);
-  r.hausdorff_ratio = hausdorff_ratio(output, input);
+  r.sj_after = result ? result->quality : summarize_quality(output);
+  r.hausdorff_ratio = result ? result->hausdorff : hausdorff_ratio(output, input);
   r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
                                    static_cast<double>(r.components_before)
                              : 0.0;

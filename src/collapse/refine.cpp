@@ -12,10 +12,6 @@
 namespace hexcmap {
 namespace {
 
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return a < b ? (std::uint64_t{a} << 32 | b) : (std::uint64_t{b} << 32 | a);
-}
-
 /// The 4 edges of a hex along each local axis, as corner positions: x, y, z.
 constexpr int axis_edges[3][4][2] = {{{0, 1}, {3, 2}, {4, 5}, {7, 6}},
                                      {{0, 3}, {1, 2}, {4, 7}, {5, 6}},

@@ -104,7 +104,11 @@ double Boundary_surface::distance(const Point3& p) const {
 }
 
 double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
-  const Boundary_surface a(mesh), b(reference);
+  return hausdorff_ratio(mesh, Boundary_surface(reference));
+}
+
+double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& b) {
+  const Boundary_surface a(mesh);
   double d = 0;
   for (const Point3& p : a.samples()) d = std::max(d, b.distance(p));
   for (const Point3& p : b.samples()) d = std::max(d, a.distance(p));

@@ -11,26 +11,9 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/point_ops.h"
 
 namespace hexcmap {
-namespace {
-
-Point3 sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Point3 cross(const Point3& a, const Point3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Point3 unit(Point3 a) {
-  const double n = std::sqrt(dot(a, a));
-  if (n > 0)
-    for (double& x : a) x /= n;
-  return a;
-}
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return a < b ? (std::uint64_t{a} << 32 | b) : (std::uint64_t{b} << 32 | a);
-}
-
-}  // namespace
 
 Boundary_features detect_features(const Hex_mesh& mesh, double angle_degrees, double corner_degrees) {
   Boundary_features f;

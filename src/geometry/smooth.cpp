@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "hexcmap/geometry/point_ops.h"
+
 namespace hexcmap {
 namespace {
 
@@ -31,10 +33,6 @@ Local_quality local_quality(const Hex_mesh& mesh, const std::vector<std::uint32_
     q.inverted += sj <= 0;
   }
   return q;
-}
-
-double length(const Point3& a, const Point3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 }  // namespace
@@ -65,7 +63,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
       double edge = 0;
       for (const auto n : neighbours[v]) {
         for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
-        edge += length(mesh.points[n], old) / static_cast<double>(neighbours[v].size());
+        edge += distance(mesh.points[n], old) / static_cast<double>(neighbours[v].size());
       }
       // Trials: the blended average, then a pattern search around the
       // current point (needed to pull inverted hexes out), best one kept.

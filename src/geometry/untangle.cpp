@@ -1,5 +1,6 @@
 #include "hexcmap/geometry/untangle.h"
 
+#include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
 #include <algorithm>
@@ -232,9 +233,7 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
     }
     double sum = 0;
     for (const auto& e : hex_edges) {
-      const auto& a = mesh.points[hv[e[0]]];
-      const auto& b = mesh.points[hv[e[1]]];
-      sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      sum += distance(mesh.points[hv[e[0]]], mesh.points[hv[e[1]]]);
     }
     p.scale.push_back(std::max(sum / 12, 1e-12));
   }

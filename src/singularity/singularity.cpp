@@ -28,7 +28,8 @@ Edge_valence edge_valence(const Lcc& m, Dart_const d) {
 }
 
 std::string valence_key(const Edge_valence& e) {
-  return (e.boundary ? "B" : "I") + std::to_string(e.valence);
+  std::string key(1, e.boundary ? 'B' : 'I');  // not "B" + ...: GCC 12 -Wrestrict false positive
+  return key += std::to_string(e.valence);
 }
 
 namespace {

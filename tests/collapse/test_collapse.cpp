@@ -8,13 +8,7 @@
 namespace hexcmap {
 namespace {
 
-/// The sheet of the hex edge from vertex a to vertex b (test helper).
-Sheet sheet_through(Hex_map& h, std::uint32_t a, std::uint32_t b) {
-  for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d)
-    if (vertex_id(h.lcc, d) == a && vertex_id(h.lcc, h.lcc.beta(d, 1)) == b) return sheet_of(h, d);
-  ADD_FAILURE() << "no edge " << a << "-" << b;
-  return {};
-}
+using test::sheet_through;
 
 TEST(Collapse, MiddleLayerOfAGridGivesTheSmallerGrid) {
   Hex_mesh m = generate::grid(3, 3, 3);

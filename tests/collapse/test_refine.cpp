@@ -7,16 +7,12 @@
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/singularity/singularity.h"
+#include "test_support.h"
 
 namespace hexcmap {
 namespace {
 
-Sheet sheet_through(Hex_map& h, std::uint32_t a, std::uint32_t b) {
-  for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d)
-    if (vertex_id(h.lcc, d) == a && vertex_id(h.lcc, h.lcc.beta(d, 1)) == b) return sheet_of(h, d);
-  ADD_FAILURE() << "no edge " << a << "-" << b;
-  return {};
-}
+using test::sheet_through;
 
 TEST(Refine, SplittingALayerOfAGridGivesTheFinerGrid) {
   Hex_mesh m = generate::grid(3, 2, 2);

@@ -12,6 +12,7 @@
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/vtk.h"
+#include "hexcmap/sheets/sheets.h"
 
 #include <random>
 
@@ -77,6 +78,15 @@ inline bool or_write_counterexample(bool ok, const Hex_mesh& mesh, const std::st
   io::write_vtk(path, mesh);
   std::cerr << "counterexample written to " << path << "\n";
   return false;
+}
+
+/// The sheet of the hex edge from vertex a to vertex b (the test fails if
+/// there is no such edge).
+inline Sheet sheet_through(Hex_map& h, std::uint32_t a, std::uint32_t b) {
+  for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d)
+    if (vertex_id(h.lcc, d) == a && vertex_id(h.lcc, h.lcc.beta(d, 1)) == b) return sheet_of(h, d);
+  ADD_FAILURE() << "no edge " << a << "-" << b;
+  return {};
 }
 
 }  // namespace hexcmap::test

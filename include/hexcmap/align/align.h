@@ -80,7 +80,6 @@ struct Align_report {
   bool components_confirmed = false;   ///< output's base-complex has components_after components
   double hausdorff_ratio = 0;          ///< boundary distance / bounding-box diagonal
   std::size_t feature_corners = 0, feature_curve_vertices = 0;
-  std::size_t inverted_corners_untangled = 0;
   std::vector<Align_step> steps;
   std::string stopped;  ///< why the removal loop ended
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;

@@ -56,5 +56,8 @@ class Boundary_surface {
 /// meshes (each one's samples against the other's surface), divided by the
 /// bounding-box diagonal of `reference`'s boundary.
 double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference);
+/// The same against a reference surface already built (its AABB tree is
+/// not built again).
+double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& reference);
 
 }  // namespace hexcmap

@@ -43,6 +43,11 @@ inline constexpr std::array<std::array<int, 2>, 12> hex_edges = {{
     {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7},
 }};
 
+/// An undirected edge (a, b) as one key: the smaller id in the high half.
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t{a} << 32 | b) : (std::uint64_t{b} << 32 | a);
+}
+
 /// The same hex with the opposite orientation:
 /// (0 1 2 3 4 5 6 7) -> (0 3 2 1 4 7 6 5).
 inline Hex_vertices mirrored(const Hex_vertices& h) {

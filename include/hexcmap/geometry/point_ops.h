@@ -1,0 +1,28 @@
+// hexcmap/geometry/point_ops.h -- the few vector operations on Point3 that
+// the geometry code needs (header only, no CGAL).
+#pragma once
+
+#include <cmath>
+
+#include "hexcmap/io/hex_mesh.h"
+
+namespace hexcmap {
+
+inline Point3 sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double dot(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Point3 cross(const Point3& a, const Point3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+/// a / |a|, or a itself when it is zero.
+inline Point3 unit(Point3 a) {
+  const double n = std::sqrt(dot(a, a));
+  if (n > 0)
+    for (double& x : a) x /= n;
+  return a;
+}
+inline double squared_distance(const Point3& a, const Point3& b) {
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+}
+inline double distance(const Point3& a, const Point3& b) { return std::sqrt(squared_distance(a, b)); }
+
+}  // namespace hexcmap
