@@ -22,6 +22,11 @@
 namespace hexcmap {
 namespace {
 
+/// A mesh of the Li et al. 2012 folder under HEXCMAP_DATASETS (`root`).
+std::filesystem::path li2012_file(const char* root, const std::string& file) {
+  return std::filesystem::path(root) / "2012 - All-Hex Meshing using Singularity-Restricted Field" / file;
+}
+
 struct Expected {
   const char* file;
   std::size_t vertices, hexes;
@@ -61,8 +66,7 @@ TEST_P(Li2012, InfoMatchesPublishedNumbers) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
   const Expected& e = GetParam();
-  const auto path = std::filesystem::path(root) /
-                    "2012 - All-Hex Meshing using Singularity-Restricted Field" / e.file;
+  const auto path = li2012_file(root, e.file);
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   Hex_mesh mesh = io::read_mesh(path.string());
   const Mesh_info info = analyze_mesh(mesh);
@@ -83,8 +87,7 @@ TEST_P(Li2012, BaseComplexMatchesPublishedNumbers) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
   const Expected& e = GetParam();
-  const auto path = std::filesystem::path(root) /
-                    "2012 - All-Hex Meshing using Singularity-Restricted Field" / e.file;
+  const auto path = li2012_file(root, e.file);
   Hex_mesh mesh = io::read_mesh(path.string());
   const Base_complex_info b = analyze_base_complex(mesh);
   EXPECT_TRUE(b.valid) << b.validity;
@@ -112,8 +115,7 @@ TEST(Li2012Sheets, SheetsAndCandidatesMatchTheReferenceTrace) {
                       {"rod/rod.mesh", 14, 2, 1},             {"hanger/hanger.mesh", 16, 1, 3},
                       {"joint/joint.mesh", 17, 3, 7},         {"sculpture/sculpture-A.mesh", 16, 12, 8}};
   for (const Row& r : rows) {
-    const auto path = std::filesystem::path(root) /
-                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / r.file;
+    const auto path = li2012_file(root, r.file);
     Hex_mesh mesh = io::read_mesh(path.string());
     const Sheets_info s = analyze_sheets(mesh);
     EXPECT_TRUE(s.error.empty()) << r.file << ": " << s.error;
@@ -142,8 +144,7 @@ TEST(Li2012Sheets, GreedyCollapseMatchesTheReferenceTrace) {
                       {"joint/joint.mesh", {7}, 63, 16055},
                       {"sculpture/sculpture-A.mesh", {8, 8, 8, 8, 12, 20}, 18, 7168}};
   for (const Row& r : rows) {
-    const auto path = std::filesystem::path(root) /
-                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / r.file;
+    const auto path = li2012_file(root, r.file);
     Hex_mesh mesh = io::read_mesh(path.string());
     Hex_map h;
     build_hex_map(mesh, h);
@@ -164,8 +165,7 @@ TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
   const std::pair<const char*, std::size_t> rows[] = {{"joint/joint.mesh", 59}, {"sculpture/sculpture-A.mesh", 16}};
   for (const auto& [file, paper] : rows) {
-    const auto path = std::filesystem::path(root) /
-                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / file;
+    const auto path = li2012_file(root, file);
     Hex_mesh mesh = io::read_mesh(path.string());
     Hex_map h;
     build_hex_map(mesh, h);
@@ -195,8 +195,7 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
                       {"rod/rod.mesh", 33, true, 0.01},           {"hanger/hanger.mesh", 41, true, 0.01},
                       {"joint/joint.mesh", 63, true, 0.01},       {"sculpture/sculpture-A.mesh", 18, false, 0}};
   for (const Row& r : rows) {
-    const auto path = std::filesystem::path(root) /
-                      "2012 - All-Hex Meshing using Singularity-Restricted Field" / r.file;
+    const auto path = li2012_file(root, r.file);
     const Hex_mesh mesh = io::read_mesh(path.string());
     Hex_mesh out;
     const Align_report a = align(mesh, out);
@@ -216,8 +215,7 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
 TEST(Li2012Align, SearchAlignmentOfSculptureAMeetsTheTargets) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const auto path = std::filesystem::path(root) / "2012 - All-Hex Meshing using Singularity-Restricted Field" /
-                    "sculpture/sculpture-A.mesh";
+  const auto path = li2012_file(root, "sculpture/sculpture-A.mesh");
   const Hex_mesh mesh = io::read_mesh(path.string());
   Align_options o;
   o.search = true;
@@ -237,8 +235,7 @@ TEST(Li2012Align, SearchAlignmentOfSculptureAMeetsTheTargets) {
 TEST(Li2012Align, LimitPOnFandisk) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const auto path = std::filesystem::path(root) / "2012 - All-Hex Meshing using Singularity-Restricted Field" /
-                    "fandisk/fandisk.mesh";
+  const auto path = li2012_file(root, "fandisk/fandisk.mesh");
   const Hex_mesh mesh = io::read_mesh(path.string());
   const std::size_t expected[] = {49, 40, 30, 30};
   for (std::size_t p = 0; p < 4; ++p) {
