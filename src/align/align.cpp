@@ -212,18 +212,90 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   return best.score;
 }
 
+/// Steps 2-3 (and 2b) once, from the flagged input map `start`, with at
+/// most `max_removals` removals in the order `search` says.
+struct Alignment_run {
+  Removal_trace trace;
+  Hex_mesh output;
+  std::optional<Geometry_score> result;  ///< of the geometry step, when it ran
+  std::size_t hexes_after_removals = 0, sheets_split = 0;
+  double seconds_removals = 0, seconds_geometry = 0, seconds_refinement = 0;
+};
+
+Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags, const Reference* ref,
+                            const Align_options& o, bool search, std::size_t max_removals) {
+  const auto stage = [&](const char* s) {
+    if (o.stage) o.stage(s);
+  };
+  Alignment_run run;
+  Hex_map h;
+  Hex_mesh arrays = start;
+  build_hex_map(arrays, h);
+  set_vertex_tags(h, start_tags);
+
+  stage("removals");
+  const auto t1 = Clock::now();
+  const Removal_progress progress = [&](const Removal_step& s, std::size_t n) {
+    if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
+  };
+  if (search) {
+    Search_options so;
+    so.max_removals = max_removals;
+    so.alpha = o.alpha;
+    so.beam_width = o.beam_width;
+    so.max_collapses = o.max_collapses;
+    so.progress = progress;
+    run.trace = search_removals(h, so);
+  } else {
+    run.trace = remove_candidates(h, max_removals, o.alpha, progress);
+  }
+  run.seconds_removals = since(t1);
+  run.hexes_after_removals = h.number_of_hexes();
+  run.output = export_hex_mesh(h);
+  if (!ref || run.trace.steps.empty()) return run;
+
+  stage("geometry");
+  const auto t2 = Clock::now();
+  run.result = restore_geometry(*ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, run.output);
+  run.seconds_geometry = since(t2);
+  // Step 2b only where the result is untangled but misses a target: the
+  // removals left the surface too coarse.  Sheets are split in the
+  // restored geometry, which step 3 then restores again; the better
+  // result is kept.  (Where hexes stay inverted, splitting did not help
+  // in any measured case and costs minutes.)
+  if (o.refine && run.result->quality.inverted == 0 && run.result->misses > 0) {
+    stage("refinement");
+    const auto t3 = Clock::now();
+    for (std::size_t v = 0; v < h.vertices.size(); ++v) {
+      const Point3& p = run.output.points[v];
+      h.lcc.point_of_vertex_attribute(h.vertices[v]) = Map_point(p[0], p[1], p[2]);
+    }
+    std::size_t splits = 0;
+    const std::size_t target = o.target_hexes ? o.target_hexes : ref->mesh.hexes.size();
+    const Split_vertices split = refine_to_target(h, ref->edge_lengths, target, o.min_stretch, splits);
+    if (splits > 0) {
+      Hex_mesh refined = export_hex_mesh(h);
+      const Geometry_score g = restore_geometry(*ref, vertex_tags(h).origin, split, o, refined);
+      if (g.better_than(*run.result)) {
+        run.output = std::move(refined);
+        run.result = g;
+        run.sheets_split = splits;
+      }
+    }
+    run.seconds_refinement = since(t3);
+  }
+  return run;
+}
+
 }  // namespace
 
 Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& o) {
   const auto t0 = Clock::now();
-  const auto stage = [&](const char* s) {
-    if (o.stage) o.stage(s);
-  };
   Align_report r;
   r.hexes_before = input.hexes.size();
   r.sj_before = summarize_quality(input);
 
-  stage("features");
+  if (o.stage) o.stage("features");
   const Boundary_features features = detect_features(input, o.feature_angle);
   r.feature_corners = features.corners;
   r.feature_curve_vertices = features.curve_vertices;
@@ -236,25 +308,44 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     if (features.role[v] == Vertex_role::corner) flags |= feature_corner;
     if (features.role[v] == Vertex_role::curve) flags |= on_feature_curve;
   }
+  const Hex_mesh start = export_hex_mesh(h);
+  const Vertex_tags start_tags = vertex_tags(h);
+  std::optional<Reference> reference;
+  if (o.optimize) reference.emplace(input, features);
+  const Reference* ref = o.optimize ? &*reference : nullptr;
 
-  stage("removals");
-  const auto t1 = Clock::now();
-  const Removal_progress progress = [&](const Removal_step& s, std::size_t n) {
-    if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
-  };
-  Removal_trace trace;
-  if (o.search) {
-    Search_options so;
-    so.max_removals = o.max_removals;
-    so.alpha = o.alpha;
-    so.beam_width = o.beam_width;
-    so.max_collapses = o.max_collapses;
-    so.progress = progress;
-    trace = search_removals(h, so);
-  } else {
-    trace = remove_candidates(h, o.max_removals, o.alpha, progress);
+  Alignment_run run = run_alignment(start, start_tags, ref, o, o.search, o.max_removals);
+  // The search's back-off: where the geometry step leaves hexes inverted,
+  // the search runs again with one removal fewer, as long as it stays no
+  // worse than the greedy order, and the first untangled result is kept.
+  const auto tangled = [](const Alignment_run& a) { return a.result && a.result->quality.inverted > 0; };
+  if (o.search && tangled(run) && run.trace.steps.size() > 1) {
+    Hex_map g;
+    Hex_mesh g_arrays = start;
+    build_hex_map(g_arrays, g);
+    set_vertex_tags(g, start_tags);
+    const std::size_t greedy_components = remove_candidates(g, o.max_removals, o.alpha).components_after;
+    const std::size_t removals = run.trace.steps.size();
+    for (std::size_t k = removals - 1; k >= 1; --k) {
+      if (o.stage) o.stage("back-off to " + std::to_string(k) + " removals");
+      Alignment_run fewer = run_alignment(start, start_tags, ref, o, true, k);
+      if (fewer.trace.components_after > greedy_components) break;
+      if (!tangled(fewer)) {
+        fewer.trace.stopped += "; backed off from " + std::to_string(removals) + " removals (" +
+                               std::to_string(run.result->quality.inverted) + " hexes left inverted)";
+        fewer.seconds_removals += run.seconds_removals;
+        fewer.seconds_geometry += run.seconds_geometry;
+        fewer.seconds_refinement += run.seconds_refinement;
+        run = std::move(fewer);
+        break;
+      }
+    }
   }
-  r.seconds_removals = since(t1);
+
+  const Removal_trace& trace = run.trace;
+  r.seconds_removals = run.seconds_removals;
+  r.seconds_geometry = run.seconds_geometry;
+  r.seconds_refinement = run.seconds_refinement;
   r.candidates_at_start = trace.candidates_at_start;
   r.candidates_removed = trace.steps.size();
   r.components_before = trace.components_before;
@@ -264,45 +355,11 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     const Removal_step& s = trace.steps[i];
     r.steps.push_back({i + 1, s.width, s.hexes_after, s.components_after, s.weight});
   }
+  r.hexes_after_removals = run.hexes_after_removals;
+  r.sheets_split = run.sheets_split;
+  output = std::move(run.output);
 
-  r.hexes_after_removals = h.number_of_hexes();
-  output = export_hex_mesh(h);
-  std::optional<Geometry_score> result;  // of the geometry step, when it ran
-  if (o.optimize && !trace.steps.empty()) {
-    stage("geometry");
-    const auto t2 = Clock::now();
-    const Reference ref(input, features);
-    result = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, output);
-    r.seconds_geometry = since(t2);
-    // Step 2b only where the result is untangled but misses a target: the
-    // removals left the surface too coarse.  Sheets are split in the
-    // restored geometry, which step 3 then restores again; the better
-    // result is kept.  (Where hexes stay inverted, splitting did not help
-    // in any measured case and costs minutes.)
-    if (o.refine && result->quality.inverted == 0 && result->misses > 0) {
-      stage("refinement");
-      const auto t3 = Clock::now();
-      for (std::size_t v = 0; v < h.vertices.size(); ++v) {
-        const Point3& p = output.points[v];
-        h.lcc.point_of_vertex_attribute(h.vertices[v]) = Map_point(p[0], p[1], p[2]);
-      }
-      std::size_t splits = 0;
-      const std::size_t target = o.target_hexes ? o.target_hexes : input.hexes.size();
-      const Split_vertices split = refine_to_target(h, ref.edge_lengths, target, o.min_stretch, splits);
-      if (splits > 0) {
-        Hex_mesh refined = export_hex_mesh(h);
-        const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, split, o, refined);
-        if (g.better_than(*result)) {
-          output = std::move(refined);
-          result = g;
-          r.sheets_split = splits;
-        }
-      }
-      r.seconds_refinement = since(t3);
-    }
-  }
-
-  stage("checks");
+  if (o.stage) o.stage("checks");
   Hex_map check;
   build_hex_map(output, check);  // throws if the arrays are no hex mesh
   const Singularity_structure s = extract_singularity(check);
@@ -311,8 +368,8 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   extract_base_complex(check, s, bc);
   r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
   r.hexes_after = output.hexes.size();
-  r.sj_after = result ? result->quality : summarize_quality(output);
-  r.hausdorff_ratio = result ? result->hausdorff : hausdorff_ratio(output, input);
+  r.sj_after = run.result ? run.result->quality : summarize_quality(output);
+  r.hausdorff_ratio = run.result ? run.result->hausdorff : hausdorff_ratio(output, input);
   r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
                                    static_cast<double>(r.components_before)
                              : 0.0;

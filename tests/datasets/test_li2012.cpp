@@ -210,24 +210,30 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
   }
 }
 
-// --order search on Sculpture-A: 16 components (the paper's), and with the
-// sheet splits of step 2b the geometry meets every target.
-TEST(Li2012Align, SearchAlignmentOfSculptureAMeetsTheTargets) {
+// --order search, end to end, meets every geometry target with at most the
+// paper's components and no more than greedy's (Joint 63, Sculpture-A 18).
+// Sculpture-A: 16, with the sheet splits of step 2b.  Joint: the search's
+// second removal (width 36, 51 components) leaves 11 hexes inverted, so
+// align backs off to its first (59).
+TEST(Li2012Align, SearchAlignmentMeetsTheTargets) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const auto path = li2012_file(root, "sculpture/sculpture-A.mesh");
-  const Hex_mesh mesh = io::read_mesh(path.string());
-  Align_options o;
-  o.search = true;
-  Hex_mesh out;
-  const Align_report a = align(mesh, out, o);
-  EXPECT_LE(a.components_after, 16u);
-  EXPECT_TRUE(a.singularity_preserved);
-  EXPECT_TRUE(a.components_confirmed);
-  EXPECT_EQ(a.sj_after.inverted, 0u);
-  EXPECT_GE(a.sj_after.min, 0.25);
-  EXPECT_GE(a.sj_after.mean, 0.85);
-  EXPECT_LE(a.hausdorff_ratio, 0.01);
+  const std::pair<const char*, std::size_t> rows[] = {{"joint/joint.mesh", 59}, {"sculpture/sculpture-A.mesh", 16}};
+  for (const auto& [file, paper] : rows) {
+    const auto path = li2012_file(root, file);
+    const Hex_mesh mesh = io::read_mesh(path.string());
+    Align_options o;
+    o.search = true;
+    Hex_mesh out;
+    const Align_report a = align(mesh, out, o);
+    EXPECT_LE(a.components_after, paper) << file;
+    EXPECT_TRUE(a.singularity_preserved) << file;
+    EXPECT_TRUE(a.components_confirmed) << file;
+    EXPECT_EQ(a.sj_after.inverted, 0u) << file;
+    EXPECT_GE(a.sj_after.min, 0.25) << file;
+    EXPECT_GE(a.sj_after.mean, 0.85) << file;
+    EXPECT_LE(a.hausdorff_ratio, 0.01) << file;
+  }
 }
 
 // The user's limit p on Fandisk: p = 0 leaves the mesh as it is, and the

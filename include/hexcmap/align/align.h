@@ -22,6 +22,12 @@
 //     input, measured against the input's sizes, and guarded smoothing
 //     (corners fixed, curve and surface vertices slide); see
 //     restore_geometry in src/align/align.cpp for the fallbacks;
+//  3b. the search's back-off (search only): where step 3 leaves hexes
+//     inverted, steps 2-3 run again with one removal fewer, and so on, as
+//     long as the search's component count stays no worse than the greedy
+//     order's; the first result with no inverted hex is kept (Align_report
+//     ::stopped says so).  A wide late removal is the usual cause: on Joint
+//     the search's second removal (width 36) leaves 11 hexes inverted.
 //  4. checks on the output arrays, rebuilt from scratch: they build into a
 //     valid map, the singularity signature equals the input's, and the
 //     base-complex gives the components the loop reported.
