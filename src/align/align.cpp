@@ -165,7 +165,9 @@ Geometry_score score(const Hex_mesh& out, const Reference& ref, const Align_opti
 /// leaves inverted hexes or misses `hausdorff_target`, with it too (keeping
 /// the better result by Geometry_score); guarded smoothing; while hexes are
 /// still inverted, untangle again with the boundary held, then sliding,
-/// smoothing after each.  Returns the score of the result left in `out`.
+/// smoothing after each; where the result is untangled but still misses
+/// `hausdorff_target`, coverage repair (cover_reference) on a copy, kept if
+/// it scores better.  Returns the score of the result left in `out`.
 Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uint32_t>& origin,
                                 const Split_vertices& split, const Align_options& o, Hex_mesh& out) {
   const Boundary_surface& surface = ref.surface;
@@ -208,6 +210,13 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
     trials.push_back(std::move(t));
   }
   Trial& best = trials.size() > 1 && trials[1].score.better_than(trials[0].score) ? trials[1] : trials[0];
+  if (best.score.quality.inverted == 0 && best.score.hausdorff > o.hausdorff_target) {
+    Trial repaired{best.mesh, {}};
+    if (cover_reference(repaired.mesh, surface, role, o.hausdorff_target * surface.diagonal(), o.sj_min_target) > 0) {
+      repaired.score = score(repaired.mesh, ref, o);
+      if (repaired.score.better_than(best.score)) best = std::move(repaired);
+    }
+  }
   out = std::move(best.mesh);
   return best.score;
 }

@@ -35,6 +35,13 @@ Local_quality local_quality(const Hex_mesh& mesh, const std::vector<std::uint32_
   return q;
 }
 
+std::vector<std::vector<std::uint32_t>> hexes_at_vertices(const Hex_mesh& mesh) {
+  std::vector<std::vector<std::uint32_t>> at(mesh.points.size());
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h)
+    for (const auto v : mesh.hexes[h]) at[v].push_back(h);
+  return at;
+}
+
 }  // namespace
 
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
@@ -42,9 +49,9 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   Smoothing_report r;
   r.before = summarize_quality(mesh);
   const std::size_t nv = mesh.points.size();
-  std::vector<std::vector<std::uint32_t>> hexes_at(nv), neighbours(nv);
+  const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(mesh);
+  std::vector<std::vector<std::uint32_t>> neighbours(nv);
   for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h) {
-    for (const auto v : mesh.hexes[h]) hexes_at[v].push_back(h);
     for (const auto& e : hex_edges) {
       neighbours[mesh.hexes[h][e[0]]].push_back(mesh.hexes[h][e[1]]);
       neighbours[mesh.hexes[h][e[1]]].push_back(mesh.hexes[h][e[0]]);
@@ -97,6 +104,55 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   }
   r.after = summarize_quality(mesh);
   return r;
+}
+
+std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, const std::vector<Vertex_role>& role,
+                            double tolerance, double min_sj, int max_trials) {
+  const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(mesh);
+  std::size_t moves = 0;
+  double current = hausdorff_ratio(mesh, reference) * reference.diagonal();
+  for (int trials = 0; trials < max_trials && current > tolerance;) {
+    // The sample farthest from the mesh's boundary, and its nearest quad.
+    const Boundary_surface own(mesh);
+    double far = 0;
+    Point3 target{};
+    for (const Point3& p : reference.samples()) {
+      const double d = own.distance(p);
+      if (d > far) far = d, target = p;
+    }
+    if (far <= tolerance) break;  // the other half of the distance is the larger
+    Boundary_surface::Location where;
+    own.closest_point(target, where);
+    std::array<int, 4> order{0, 1, 2, 3};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return where.weights[a] > where.weights[b]; });
+    bool moved = false;
+    for (const int i : order) {
+      const std::uint32_t v = where.quad[i];
+      if (role[v] != Vertex_role::surface) continue;
+      const Point3 old = mesh.points[v];
+      const Local_quality before = local_quality(mesh, hexes_at[v]);
+      for (const double t : {1.0, 0.5}) {
+        Point3 p;
+        for (int k = 0; k < 3; ++k) p[k] = old[k] + t * (target[k] - old[k]);
+        mesh.points[v] = reference.closest_point(p);
+        const Local_quality after = local_quality(mesh, hexes_at[v]);
+        if (after.inverted == 0 && after.min >= std::min(min_sj, before.min)) {
+          ++trials;
+          const double d = hausdorff_ratio(mesh, reference) * reference.diagonal();
+          if (d < current) {
+            current = d;
+            moved = true;
+            break;
+          }
+        }
+        mesh.points[v] = old;
+      }
+      if (moved) break;
+    }
+    if (!moved) break;
+    ++moves;
+  }
+  return moves;
 }
 
 }  // namespace hexcmap

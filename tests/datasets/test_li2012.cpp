@@ -178,10 +178,10 @@ TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
 // `hexcmap align` (greedy) end to end: components, the singularity kept on
 // the output rebuilt from its arrays, and the geometry.  The acceptance
 // targets are min >= 0.25, mean >= 0.85, no inverted hex, Hausdorff ratio <=
-// 0.01.  Fandisk (with the sheet splits of step 2b), Rod, Hanger and Joint
-// meet all of them.  Bone is held to what this version reaches (0.0103).
-// Sculpture-A loses 70% of its hexes to six wide collapses; its geometry is
-// not checked here (README, limits).
+// 0.01.  Fandisk (with the sheet splits of step 2b), Bone (with the coverage
+// repair), Rod, Hanger and Joint meet all of them.  Sculpture-A loses 70% of
+// its hexes to six wide collapses; its geometry is not checked here (README,
+// limits).
 TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
@@ -189,11 +189,10 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
     const char* file;
     std::size_t components;
     bool geometry;
-    double hausdorff;
   };
-  const Row rows[] = {{"fandisk/fandisk.mesh", 30, true, 0.01},   {"bone/bone.mesh", 48, true, 0.011},
-                      {"rod/rod.mesh", 33, true, 0.01},           {"hanger/hanger.mesh", 41, true, 0.01},
-                      {"joint/joint.mesh", 63, true, 0.01},       {"sculpture/sculpture-A.mesh", 18, false, 0}};
+  const Row rows[] = {{"fandisk/fandisk.mesh", 30, true}, {"bone/bone.mesh", 48, true},
+                      {"rod/rod.mesh", 33, true},         {"hanger/hanger.mesh", 41, true},
+                      {"joint/joint.mesh", 63, true},     {"sculpture/sculpture-A.mesh", 18, false}};
   for (const Row& r : rows) {
     const auto path = li2012_file(root, r.file);
     const Hex_mesh mesh = io::read_mesh(path.string());
@@ -206,7 +205,7 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
     EXPECT_EQ(a.sj_after.inverted, 0u) << r.file;
     EXPECT_GE(a.sj_after.min, 0.25) << r.file;
     EXPECT_GE(a.sj_after.mean, 0.85) << r.file;
-    EXPECT_LE(a.hausdorff_ratio, r.hausdorff) << r.file;
+    EXPECT_LE(a.hausdorff_ratio, 0.01) << r.file;
   }
 }
 

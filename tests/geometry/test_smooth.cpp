@@ -49,5 +49,33 @@ TEST(Smooth, NeverMakesAGoodMeshWorse) {
   EXPECT_LT(hausdorff_ratio(m, reference), 0.02);
 }
 
+// The reference has a bump (the centre of its top face raised by 0.25); the
+// mesh is the flat grid, which leaves the bump's tip uncovered.  Coverage
+// repair lifts the centre vertex onto the tip; with a quality bound that
+// no move can meet it moves nothing.
+TEST(CoverReference, LiftsAVertexOntoAnUncoveredTipUnlessQualityForbids) {
+  const Hex_mesh flat = generate::grid(4, 4, 4);
+  Hex_mesh reference = flat;
+  const std::uint32_t centre = (4 * 5 + 2) * 5 + 2;  // (2,2,4)
+  reference.points[centre][2] = 4.25;
+  const Boundary_features features = detect_features(reference);
+  ASSERT_EQ(features.role[centre], Vertex_role::surface);
+  const Boundary_surface surface(reference);
+  const double tolerance = 0.01 * surface.diagonal();
+  ASSERT_GT(hausdorff_ratio(flat, surface) * surface.diagonal(), tolerance);
+
+  Hex_mesh refused = flat;
+  EXPECT_EQ(cover_reference(refused, surface, features.role, tolerance, 1.0), 0u);
+  EXPECT_EQ(refused.points, flat.points);
+
+  Hex_mesh m = flat;
+  EXPECT_GE(cover_reference(m, surface, features.role, tolerance, 0.25), 1u);
+  EXPECT_LE(hausdorff_ratio(m, surface) * surface.diagonal(), tolerance);
+  EXPECT_NEAR(m.points[centre][2], 4.25, 1e-9);
+  const Quality_summary q = summarize_quality(m);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_GE(q.min, 0.25);
+}
+
 }  // namespace
 }  // namespace hexcmap

@@ -39,4 +39,18 @@ struct Smoothing_report {
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Smoothing_options& options = {});
 
+/// Coverage repair, the reference-to-mesh half of the Hausdorff distance:
+/// while the mesh's sampled Hausdorff distance to `reference`
+/// (hausdorff_ratio times the diagonal) is above `tolerance` and set by a
+/// sample of the reference left uncovered, a vertex of the mesh's boundary
+/// quad nearest that sample (largest weight first, role surface only) moves
+/// onto it or halfway there (projected onto the reference).  A move is kept
+/// only if the vertex's hexes stay uninverted with a minimum scaled Jacobian
+/// of at least min(`min_sj`, their minimum before) and the distance drops;
+/// the repair stops at the first sample no move helps, or after
+/// `max_trials` distance evaluations.  Returns the number of moves kept.
+/// \pre role.size() == mesh.points.size()
+std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, const std::vector<Vertex_role>& role,
+                            double tolerance, double min_sj, int max_trials = 40);
+
 }  // namespace hexcmap
