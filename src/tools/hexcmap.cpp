@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
   align_cmd->add_option("-o,--output", out, "aligned mesh (.mesh or .vtk)")->required();
   align_cmd->add_option("-p", align_options.max_removals, "remove at most N candidates (default: all)");
   align_cmd->add_option("--alpha", align_options.alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
-  align_cmd->add_option("--order", order, "greedy (by W, the paper) or search (beam over removal orders)")
+  align_cmd->add_option("--order", order, "greedy (by W, the paper) or search (beam over removal orders, never worse than greedy; backs off a removal that leaves hexes inverted)")
       ->check(CLI::IsMember({"greedy", "search"}));
   align_cmd->add_option("--beam", align_options.beam_width, "beam width of --order search (default 1)");
   align_cmd->add_option("--budget", align_options.max_collapses, "trial collapses of --order search (default 400)");
