@@ -107,11 +107,18 @@ double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
   return hausdorff_ratio(mesh, Boundary_surface(reference));
 }
 
+Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b) {
+  Hausdorff_halves h;
+  for (const Point3& p : a.samples()) h.a_to_b = std::max(h.a_to_b, b.distance(p));
+  for (const Point3& p : b.samples()) {
+    const double d = a.distance(p);
+    if (d > h.b_to_a) h.b_to_a = d, h.farthest_of_b = p;
+  }
+  return h;
+}
+
 double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& b) {
-  const Boundary_surface a(mesh);
-  double d = 0;
-  for (const Point3& p : a.samples()) d = std::max(d, b.distance(p));
-  for (const Point3& p : b.samples()) d = std::max(d, a.distance(p));
+  const double d = hausdorff_halves(Boundary_surface(mesh), b).max();
   return b.diagonal() > 0 ? d / b.diagonal() : 0;
 }
 

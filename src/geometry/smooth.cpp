@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "hexcmap/geometry/point_ops.h"
 
@@ -110,19 +111,15 @@ std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, c
                             double tolerance, double min_sj, int max_trials) {
   const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(mesh);
   std::size_t moves = 0;
-  double current = hausdorff_ratio(mesh, reference) * reference.diagonal();
-  for (int trials = 0; trials < max_trials && current > tolerance;) {
-    // The sample farthest from the mesh's boundary, and its nearest quad.
-    const Boundary_surface own(mesh);
-    double far = 0;
-    Point3 target{};
-    for (const Point3& p : reference.samples()) {
-      const double d = own.distance(p);
-      if (d > far) far = d, target = p;
-    }
-    if (far <= tolerance) break;  // the other half of the distance is the larger
+  // The mesh's own boundary and its distances to the reference, rebuilt
+  // once per evaluated trial and kept with the move that is kept.
+  auto own = std::make_unique<const Boundary_surface>(mesh);
+  Hausdorff_halves current = hausdorff_halves(*own, reference);
+  for (int trials = 0; trials < max_trials && current.max() > tolerance;) {
+    if (current.b_to_a <= tolerance) break;  // the other half of the distance is the larger
+    const Point3 target = current.farthest_of_b;
     Boundary_surface::Location where;
-    own.closest_point(target, where);
+    own->closest_point(target, where);
     std::array<int, 4> order{0, 1, 2, 3};
     std::sort(order.begin(), order.end(), [&](int a, int b) { return where.weights[a] > where.weights[b]; });
     bool moved = false;
@@ -138,8 +135,10 @@ std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, c
         const Local_quality after = local_quality(mesh, hexes_at[v]);
         if (after.inverted == 0 && after.min >= std::min(min_sj, before.min)) {
           ++trials;
-          const double d = hausdorff_ratio(mesh, reference) * reference.diagonal();
-          if (d < current) {
+          auto next = std::make_unique<const Boundary_surface>(mesh);
+          const Hausdorff_halves d = hausdorff_halves(*next, reference);
+          if (d.max() < current.max()) {
+            own = std::move(next);
             current = d;
             moved = true;
             break;

@@ -52,6 +52,16 @@ class Boundary_surface {
   double diagonal_ = 0;
 };
 
+/// The two halves of the sampled Hausdorff distance between surfaces a and
+/// b (each one's samples against the other), not scaled, and the sample of
+/// b farthest from a (the first of them, in samples() order).
+struct Hausdorff_halves {
+  double a_to_b = 0, b_to_a = 0;
+  Point3 farthest_of_b{};
+  double max() const { return a_to_b > b_to_a ? a_to_b : b_to_a; }
+};
+Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b);
+
 /// Sampled symmetric Hausdorff distance between the boundaries of two
 /// meshes (each one's samples against the other's surface), divided by the
 /// bounding-box diagonal of `reference`'s boundary.
