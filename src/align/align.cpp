@@ -329,11 +329,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   // worse than the greedy order, and the first untangled result is kept.
   const auto tangled = [](const Alignment_run& a) { return a.result && a.result->quality.inverted > 0; };
   if (o.search && tangled(run) && run.trace.steps.size() > 1) {
-    Hex_map g;
-    Hex_mesh g_arrays = start;
-    build_hex_map(g_arrays, g);
-    set_vertex_tags(g, start_tags);
-    const std::size_t greedy_components = remove_candidates(g, o.max_removals, o.alpha).components_after;
+    const std::size_t greedy_components = run.trace.greedy_components_after;
     const std::size_t removals = run.trace.steps.size();
     for (std::size_t k = removals - 1; k >= 1; --k) {
       if (o.stage) o.stage("back-off to " + std::to_string(k) + " removals");

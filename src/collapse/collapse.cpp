@@ -406,6 +406,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   }
   const bool keep_greedy = !better(best, greedy);  // ties go to greedy
   Search_state& chosen = keep_greedy ? greedy : best;
+  chosen.trace.greedy_components_after = greedy.trace.components_after;
   chosen.trace.stopped = keep_greedy ? "search: greedy order kept (" + greedy.trace.stopped + ")"
                                             : "search: " + std::to_string(collapses) + " trial collapses";
   build_hex_map(chosen.arrays, h);

@@ -66,7 +66,8 @@ RC_GTEST_PROP(CollapseProperties, CollapsesKeepInvariantsOrChangeNothing, ()) {
 RC_GTEST_PROP(CollapseProperties, RemovalLoopKeepsSingularitiesAndNeverAddsComponents, ()) {
   // Tori have candidates (the sheets across the cuts of their rings): the
   // greedy loop and the search keep S, never raise the component count, and
-  // search is never worse than greedy; whatever they leave reads back.
+  // search is never worse than greedy (whose count it reports); whatever
+  // they leave reads back.
   Hex_mesh m = generate::singular_torus(*rc::gen::element(3, 5), *rc::gen::inRange(1, 3), *rc::gen::inRange(4, 7));
   std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
   generate::random_relabeling(m, rng);
@@ -81,6 +82,7 @@ RC_GTEST_PROP(CollapseProperties, RemovalLoopKeepsSingularitiesAndNeverAddsCompo
   RC_TAG(g.steps.size());
   RC_ASSERT(g.components_after <= g.components_before);
   RC_ASSERT(s.components_after <= g.components_after);
+  RC_ASSERT(s.greedy_components_after == g.components_after);  // the greedy run the search reports
   for (std::size_t i = 1; i < g.steps.size(); ++i) RC_ASSERT(g.steps[i].components_after <= g.steps[i - 1].components_after);
   for (Hex_map* h : {&greedy, &searched}) {
     RC_ASSERT(check_validity(*h).ok());

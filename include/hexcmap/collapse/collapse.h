@@ -75,6 +75,9 @@ struct Removal_trace {
   std::size_t components_before = 0, components_after = 0, candidates_at_start = 0;
   std::vector<Removal_step> steps;
   std::string stopped;  ///< why the loop ended
+  /// search_removals only: the components the greedy order it also ran
+  /// reached (never fewer than components_after).
+  std::size_t greedy_components_after = 0;
 };
 
 /// The combinatorial part of the alignment loop: detect and rank candidates,
