@@ -221,6 +221,11 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   return best.score;
 }
 
+/// Tells Align_options::stage, when set, that stage `s` starts.
+void stage(const Align_options& o, const std::string& s) {
+  if (o.stage) o.stage(s);
+}
+
 /// Steps 2-3 (and 2b) once, from the flagged input map `start`, with at
 /// most `max_removals` removals in the order `search` says.
 struct Alignment_run {
@@ -233,16 +238,13 @@ struct Alignment_run {
 
 Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags, const Reference* ref,
                             const Align_options& o, bool search, std::size_t max_removals) {
-  const auto stage = [&](const char* s) {
-    if (o.stage) o.stage(s);
-  };
   Alignment_run run;
   Hex_map h;
   Hex_mesh arrays = start;
   build_hex_map(arrays, h);
   set_vertex_tags(h, start_tags);
 
-  stage("removals");
+  stage(o, "removals");
   const auto t1 = Clock::now();
   const Removal_progress progress = [&](const Removal_step& s, std::size_t n) {
     if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
@@ -263,7 +265,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   run.output = export_hex_mesh(h);
   if (!ref || run.trace.steps.empty()) return run;
 
-  stage("geometry");
+  stage(o, "geometry");
   const auto t2 = Clock::now();
   run.result = restore_geometry(*ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, run.output);
   run.seconds_geometry = since(t2);
@@ -273,7 +275,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   // result is kept.  (Where hexes stay inverted, splitting did not help
   // in any measured case and costs minutes.)
   if (o.refine && run.result->quality.inverted == 0 && run.result->misses > 0) {
-    stage("refinement");
+    stage(o, "refinement");
     const auto t3 = Clock::now();
     for (std::size_t v = 0; v < h.vertices.size(); ++v) {
       const Point3& p = run.output.points[v];
@@ -304,7 +306,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.hexes_before = input.hexes.size();
   r.sj_before = summarize_quality(input);
 
-  if (o.stage) o.stage("features");
+  stage(o, "features");
   const Boundary_features features = detect_features(input, o.feature_angle);
   r.feature_corners = features.corners;
   r.feature_curve_vertices = features.curve_vertices;
@@ -332,7 +334,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     const std::size_t greedy_components = run.trace.greedy_components_after;
     const std::size_t removals = run.trace.steps.size();
     for (std::size_t k = removals - 1; k >= 1; --k) {
-      if (o.stage) o.stage("back-off to " + std::to_string(k) + " removals");
+      stage(o, "back-off to " + std::to_string(k) + " removals");
       Alignment_run fewer = run_alignment(start, start_tags, ref, o, true, k);
       if (fewer.trace.components_after > greedy_components) break;
       if (!tangled(fewer)) {
@@ -364,7 +366,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.sheets_split = run.sheets_split;
   output = std::move(run.output);
 
-  if (o.stage) o.stage("checks");
+  stage(o, "checks");
   Hex_map check;
   build_hex_map(output, check);  // throws if the arrays are no hex mesh
   const Singularity_structure s = extract_singularity(check);
