@@ -158,13 +158,17 @@ TEST(Li2012Sheets, GreedyCollapseMatchesTheReferenceTrace) {
   }
 }
 
+// The meshes where the paper's after column is below greedy's (63, 18):
+// what --order search must reach.
+const std::pair<const char*, std::size_t> paper_search_rows[] = {{"joint/joint.mesh", 59},
+                                                                 {"sculpture/sculpture-A.mesh", 16}};
+
 // --order search (beam 1): at most the paper's after column for Joint (59)
 // and Sculpture-A (16), and never worse than greedy (63, 18).
 TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const std::pair<const char*, std::size_t> rows[] = {{"joint/joint.mesh", 59}, {"sculpture/sculpture-A.mesh", 16}};
-  for (const auto& [file, paper] : rows) {
+  for (const auto& [file, paper] : paper_search_rows) {
     const auto path = li2012_file(root, file);
     Hex_mesh mesh = io::read_mesh(path.string());
     Hex_map h;
@@ -217,8 +221,7 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
 TEST(Li2012Align, SearchAlignmentMeetsTheTargets) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const std::pair<const char*, std::size_t> rows[] = {{"joint/joint.mesh", 59}, {"sculpture/sculpture-A.mesh", 16}};
-  for (const auto& [file, paper] : rows) {
+  for (const auto& [file, paper] : paper_search_rows) {
     const auto path = li2012_file(root, file);
     const Hex_mesh mesh = io::read_mesh(path.string());
     Align_options o;
