@@ -115,8 +115,9 @@ std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, c
   // once per evaluated trial and kept with the move that is kept.
   auto own = std::make_unique<const Boundary_surface>(mesh);
   Hausdorff_halves current = hausdorff_halves(*own, reference);
-  for (int trials = 0; trials < max_trials && current.max() > tolerance;) {
-    if (current.b_to_a <= tolerance) break;  // the other half of the distance is the larger
+  // Only the reference-to-mesh half is repaired: once it is within
+  // `tolerance`, whatever is left of the distance is the other half.
+  for (int trials = 0; trials < max_trials && current.b_to_a > tolerance;) {
     const Point3 target = current.farthest_of_b;
     Boundary_surface::Location where;
     own->closest_point(target, where);
