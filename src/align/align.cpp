@@ -333,20 +333,26 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   if (o.search && tangled(run) && run.trace.steps.size() > 1) {
     const std::size_t greedy_components = run.trace.greedy_components_after;
     const std::size_t removals = run.trace.steps.size();
+    // Every run tried counts in the stage times, kept or not.
+    double removal_time = run.seconds_removals, geometry_time = run.seconds_geometry,
+           refinement_time = run.seconds_refinement;
     for (std::size_t k = removals - 1; k >= 1; --k) {
       stage(o, "back-off to " + std::to_string(k) + " removals");
       Alignment_run fewer = run_alignment(start, start_tags, ref, o, true, k);
+      removal_time += fewer.seconds_removals;
+      geometry_time += fewer.seconds_geometry;
+      refinement_time += fewer.seconds_refinement;
       if (fewer.trace.components_after > greedy_components) break;
       if (!tangled(fewer)) {
         fewer.trace.stopped += "; backed off from " + std::to_string(removals) + " removals (" +
                                std::to_string(run.result->quality.inverted) + " hexes left inverted)";
-        fewer.seconds_removals += run.seconds_removals;
-        fewer.seconds_geometry += run.seconds_geometry;
-        fewer.seconds_refinement += run.seconds_refinement;
         run = std::move(fewer);
         break;
       }
     }
+    run.seconds_removals = removal_time;
+    run.seconds_geometry = geometry_time;
+    run.seconds_refinement = refinement_time;
   }
 
   const Removal_trace& trace = run.trace;
