@@ -2,4 +2,4 @@
 # and rolled back.
 add_library(hexcmap_collapse collapse.cpp refine.cpp)
 target_include_directories(hexcmap_collapse PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(hexcmap_collapse PUBLIC hexcmap_sheets PRIVATE hexcmap_warnings)
+target_link_libraries(hexcmap_collapse PUBLIC hexcmap_sheets PRIVATE hexcmap_quality hexcmap_warnings)

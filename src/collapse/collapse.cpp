@@ -2,11 +2,13 @@
 
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
+#include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/singularity/singularity.h"
 
 namespace hexcmap {
@@ -112,10 +114,15 @@ int placement_rank(std::uint32_t flags) {
 
 namespace {
 
+/// Which end of each positively signed edge of a sheet a merged vertex
+/// takes the position and origin of, when both ends have the same
+/// placement_rank.
+enum class Tie { midpoint, source, target };
+
 /// Contracts the sheet's edges, digons and pillows and renumbers the map.
 /// \pre collapse_refusal(map, sheet) is empty.  Returns "" or what failed
 /// (the map is then broken: the caller rolls back).
-std::string contract_sheet(Hex_map& map, const Sheet& sheet) {
+std::string contract_sheet(Hex_map& map, const Sheet& sheet, Tie tie = Tie::midpoint) {
   Lcc& m = map.lcc;
   // Merged positions and flags, decided before the vertices merge, by old id
   // of both ends: whichever attribute survives the merge carries one of them.
@@ -131,8 +138,10 @@ std::string contract_sheet(Hex_map& map, const Sheet& sheet) {
     const Vertex_data &da = m.info_of_attribute<0>(va), &db = m.info_of_attribute<0>(vb);
     const int ra = placement_rank(da.flags), rb = placement_rank(db.flags);
     const Point3 pa{a.x(), a.y(), a.z()}, pb{b.x(), b.y(), b.z()};
-    const Point3 p = ra > rb ? pa : rb > ra ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
-    merged[da.id] = merged[db.id] = {p, da.flags | db.flags, rb > ra ? db.origin : da.origin};
+    const bool keep_a = ra > rb || (ra == rb && tie == Tie::source);
+    const bool keep_b = rb > ra || (ra == rb && tie == Tie::target);
+    const Point3 p = keep_a ? pa : keep_b ? pb : Point3{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
+    merged[da.id] = merged[db.id] = {p, da.flags | db.flags, keep_b ? db.origin : da.origin};
   }
   // Darts that survive each stage: per side quad (2-cell) its perpendicular
   // dart; per sheet hex a dart of a cap quad.
@@ -241,29 +250,103 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                             const Base_complex_sheet& bsheet) {
   const std::size_t vertices = h.number_of_vertices();
   const std::vector<Dart> chain = edge_chain(bc, h, bsheet.sheet.edges.front());
-  Snapshot snap = take_snapshot(h);
-  std::string reason;
-  std::size_t removed = 0;
-  for (std::size_t i = 0; i < chain.size() && reason.empty(); ++i) {
-    // The chain's other edges lie in other hex sheets: their darts survive.
-    const Sheet sheet = sheet_of(h, chain[i]);
-    reason = collapse_refusal(h, sheet);
-    if (reason.empty()) reason = contract_sheet(h, sheet);
-    if (!reason.empty()) {
-      reason = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(chain.size()) + ": " + reason;
-      if (i == 0 && reason.find("did not become") == std::string::npos) {
-        // Refused before any change: nothing to roll back.
-        Collapse_report r;
-        r.hexes_before = r.hexes_after = h.number_of_hexes();
-        r.vertices_before = r.vertices_after = vertices;
-        r.reason = reason;
-        return r;
+  Snapshot snap = take_snapshot(h);  // also flags the boundary and singular vertices
+  // The chain's vertices are the layers L_0 .. L_T of the sheet, and
+  // forward[i] says whether chain[i] points from L_i to L_{i+1}.
+  const std::size_t width = chain.size();
+  std::vector<char> forward(width, 1);
+  const auto ends = [&](std::size_t k) {
+    return std::array<std::uint32_t, 2>{vertex_id(h.lcc, chain[k]), vertex_id(h.lcc, h.lcc.beta(chain[k], 1))};
+  };
+  std::vector<std::array<std::uint32_t, 2>> ends_before(width);
+  for (std::size_t i = 0; i < width; ++i) ends_before[i] = ends(i);
+  for (std::size_t i = 0; i < width; ++i) {
+    if (i + 1 < width) forward[i] = ends(i)[1] == ends(i + 1)[0] || ends(i)[1] == ends(i + 1)[1];
+    else if (i > 0) forward[i] = ends(i)[0] == ends(i - 1)[0] || ends(i)[0] == ends(i - 1)[1];
+  }
+  // Where the ends of an edge rank alike, the merged surface takes the
+  // middle layer L_{T/2}: hex sheet i keeps its end toward it (sheet_of
+  // makes chain[i] positive), so a merged vertex is a vertex of the mesh
+  // before, at its place, not a point on a chord across the T layers (for
+  // an odd T, L_{(T-1)/2} and L_{(T+1)/2} meet halfway, one edge apart).
+  const std::size_t middle = width / 2;
+  std::vector<Tie> tie(width);
+  for (std::size_t i = 0; i < width; ++i) tie[i] = (i < middle) == bool(forward[i]) ? Tie::target : Tie::source;
+  if (width % 2 == 1) tie[middle] = Tie::midpoint;
+  // The T hex sheets, each collapsed with its tie rule; `untouched` when
+  // the first was refused before any change.
+  bool untouched = false;
+  const auto collapse_chain = [&](const std::vector<Dart>& darts, const std::vector<Tie>& ties, std::size_t& removed) {
+    std::string why;
+    removed = 0;
+    for (std::size_t i = 0; i < darts.size() && why.empty(); ++i) {
+      // The chain's other edges lie in other hex sheets: their darts survive.
+      const Sheet sheet = sheet_of(h, darts[i]);
+      why = collapse_refusal(h, sheet);
+      if (why.empty()) why = contract_sheet(h, sheet, ties[i]);
+      if (!why.empty()) {
+        why = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(darts.size()) + ": " + why;
+        untouched = i == 0 && why.find("did not become") == std::string::npos;
       }
+      removed += sheet.hexes.size();
     }
-    removed += sheet.hexes.size();
+    return why;
+  };
+  std::size_t removed = 0;
+  std::string reason = collapse_chain(chain, tie, removed);
+  if (untouched) {
+    Collapse_report r;  // refused before any change: nothing to roll back
+    r.hexes_before = r.hexes_after = h.number_of_hexes();
+    r.vertices_before = r.vertices_after = vertices;
+    r.reason = reason;
+    return r;
   }
   if (reason.empty()) reason = check_after(h, snap, removed);
-  return finish(h, snap, std::move(reason), vertices);
+  // The middle layer can leave hexes flat or inverted where the midpoint
+  // rule does not (a pillow's slanted columns): then the removal is done
+  // again with midpoints, from the map as it was, and the result with fewer
+  // inverted hexes kept (the middle layer on a tie).
+  bool on_middle = reason.empty(), rebuilt = false;
+  if (reason.empty() && width > 1) {
+    const Hex_mesh middle_arrays = export_hex_mesh(h);
+    const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
+    if (inverted_middle > 0) {
+      const Vertex_tags middle_tags = vertex_tags(h);
+      build_hex_map(snap.arrays, h);
+      set_vertex_tags(h, snap.tags);
+      rebuilt = true;
+      Snapshot again = take_snapshot(h);  // flags the boundary and singular vertices again
+      // The chain's darts in the rebuilt map, by their ends' ids (kept by the rebuild).
+      std::unordered_map<std::uint64_t, std::size_t> chain_index;
+      for (std::size_t i = 0; i < width; ++i)
+        chain_index.emplace((std::uint64_t{ends_before[i][0]} << 32) | ends_before[i][1], i);
+      std::vector<Dart> darts(width);
+      std::size_t found = 0;
+      for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d) {
+        const auto key = (std::uint64_t{vertex_id(h.lcc, d)} << 32) | vertex_id(h.lcc, h.lcc.beta(d, 1));
+        if (const auto it = chain_index.find(key); it != chain_index.end()) {
+          darts[it->second] = d;
+          chain_index.erase(it);
+          ++found;
+        }
+      }
+      std::size_t removed_midpoint = 0;
+      std::string why = found == width ? collapse_chain(darts, std::vector<Tie>(width, Tie::midpoint), removed_midpoint)
+                                       : "a chain edge was not found after the rebuild";
+      if (why.empty()) why = check_after(h, again, removed_midpoint);
+      if (why.empty() && summarize_quality(export_hex_mesh(h)).inverted < inverted_middle) {
+        on_middle = false;
+      } else {
+        Hex_mesh arrays = middle_arrays;
+        build_hex_map(arrays, h);
+        set_vertex_tags(h, middle_tags);
+      }
+    }
+  }
+  Collapse_report r = finish(h, snap, std::move(reason), vertices);
+  r.rebuilt = r.rebuilt || rebuilt;
+  r.middle_layer = on_middle;
+  return r;
 }
 
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,

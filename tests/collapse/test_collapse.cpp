@@ -1,6 +1,13 @@
 #include <gtest/gtest.h>
+#include <cmath>
+#include <algorithm>
+#include <map>
+#include <set>
 
 #include "hexcmap/cmap/topology.h"
+#include "hexcmap/base_complex/base_complex.h"
+#include "hexcmap/sheets/sheets.h"
+#include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/generate/generators.h"
 #include "test_support.h"
@@ -128,6 +135,64 @@ TEST(Collapse, RemovingTheOnlyHexIsRolledBack) {
   EXPECT_FALSE(r.reason.empty());
   EXPECT_EQ(h.number_of_hexes(), 1u);
   EXPECT_VALID_HEX_MAP(h);
+}
+
+
+TEST(Collapse, BaseComplexSheetMergesOntoItsMiddleLayer) {
+  // The pair offset by 4 layers: the candidate slabs are 4 layers wide.  Where
+  // the ends of a column rank alike, the merged vertex is the column's middle
+  // vertex (layer 2 of 0..4), at its place: every point of the result is a
+  // point of the mesh before, and z = 2 layers above the slab's bottom
+  // survives where the bottom and top planes of the slab do not.
+  test::Complex c(generate::offset_pillow_pair(2, 10, 4));
+  const auto sheets = base_complex_sheets(c.bc, c.h, c.s);
+  const auto slab = std::find_if(sheets.begin(), sheets.end(), [](const auto& b) { return b.candidate && b.width == 4; });
+  ASSERT_NE(slab, sheets.end());
+  const Hex_mesh before = export_hex_mesh(c.h);
+  std::set<std::array<double, 3>> old_points(before.points.begin(), before.points.end());
+  const std::vector<Dart> chain = edge_chain(c.bc, c.h, slab->sheet.edges.front());
+  ASSERT_EQ(chain.size(), 4u);
+  std::vector<std::array<double, 3>> layer;  // the chain's vertices, L_0 .. L_4
+  for (const Dart d : chain) layer.push_back(before.points[vertex_id(c.h.lcc, d)]);
+  layer.push_back(before.points[vertex_id(c.h.lcc, c.h.lcc.beta(chain.back(), 1))]);
+  const Collapse_report r = collapse_base_complex_sheet(c.h, c.bc, *slab);
+  ASSERT_TRUE(r.done) << r.reason;
+  EXPECT_TRUE(r.middle_layer);
+  const Hex_mesh after = export_hex_mesh(c.h);
+  for (const auto& p : after.points) EXPECT_TRUE(old_points.count(p)) << p[0] << " " << p[1] << " " << p[2];
+  // The chain's ends are B-nodes (they may outrank the middle), so count
+  // the result's points by plane across the slab: along the chain's axis.
+  int axis = 0;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(layer[4][k] - layer[0][k]) > std::abs(layer[4][axis] - layer[0][axis])) axis = k;
+  std::map<double, int> planes;
+  for (const auto& p : after.points) ++planes[p[axis]];
+  EXPECT_EQ(planes.count(layer[1][axis]), 0u);
+  EXPECT_EQ(planes.count(layer[3][axis]), 0u);
+  EXPECT_GT(planes[layer[2][axis]], planes[layer[0][axis]]);
+  EXPECT_GT(planes[layer[2][axis]], planes[layer[4][axis]]);
+}
+
+TEST(Collapse, MiddleLayerFallsBackToMidpointsWhereItInvertsHexes) {
+  // The pair offset by 2 layers, 5 high: merging a slab onto its middle
+  // layer flattens a pillow hex there (its columns are slanted); the
+  // removal is then done with midpoints, which leave none inverted.
+  bool fell_back = false;
+  for (std::size_t k = 0;; ++k) {
+    test::Complex c(generate::offset_pillow_pair(1, 5, 2));
+    const auto sheets = base_complex_sheets(c.bc, c.h, c.s);
+    std::size_t seen = 0;
+    auto slab = sheets.begin();
+    for (; slab != sheets.end(); ++slab)
+      if (slab->candidate && slab->width == 2 && seen++ == k) break;
+    if (slab == sheets.end()) break;
+    const Collapse_report r = collapse_base_complex_sheet(c.h, c.bc, *slab);
+    if (!r.done) continue;
+    EXPECT_EQ(summarize_quality(export_hex_mesh(c.h)).inverted, 0u) << "slab " << k;
+    EXPECT_VALID_HEX_MAP(c.h);
+    fell_back = fell_back || !r.middle_layer;
+  }
+  EXPECT_TRUE(fell_back);
 }
 
 }  // namespace

@@ -34,6 +34,9 @@ struct Collapse_report {
   bool done = false;
   std::string reason;        ///< why it was refused or rolled back ("" when done)
   bool rebuilt = false;      ///< rolled back by rebuilding: Dart handles into the map are stale
+  /// collapse_base_complex_sheet, done: merged onto the middle layer (else
+  /// at midpoints, which left fewer hexes inverted).
+  bool middle_layer = false;
   std::size_t hexes_before = 0, hexes_after = 0;
   std::size_t vertices_before = 0, vertices_after = 0;
 };
@@ -60,7 +63,16 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 /// Removes a base-complex sheet of width T by collapsing the T hex sheets it
 /// is made of (the sheets of the T hex edges of one of its B-edges), one
 /// after the other, each checked.  If any one fails, the map is rebuilt as
-/// it was before the first: all or nothing.
+/// it was before the first: all or nothing.  Merged vertices are placed by
+/// placement_rank; where ranks tie, the T + 1 layers L_0 .. L_T of the
+/// sheet merge onto the middle layer L_{T/2}, which keeps its points and
+/// origins (for an odd T, L_{(T-1)/2} and L_{(T+1)/2} meet halfway): the
+/// merged surface lies on the mesh as it was, not on chords across the
+/// removed layers.  Where that leaves hexes inverted (scaled Jacobian <= 0),
+/// the removal is done again from the map as it was with equal ranks
+/// meeting at midpoints (one hex sheet after the other), and that result
+/// is kept if it has fewer inverted hexes (`middle_layer` says which; the
+/// map was then rebuilt).
 /// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                             const Base_complex_sheet& bsheet);
