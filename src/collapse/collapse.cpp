@@ -89,6 +89,13 @@ struct Snapshot {
   std::string signature;
 };
 
+/// Builds `map` afresh from `arrays` and puts the vertex tags back (flags
+/// and origins, which a build starts without).
+void rebuild(Hex_map& map, Hex_mesh& arrays, const Vertex_tags& tags) {
+  build_hex_map(arrays, map);
+  set_vertex_tags(map, tags);
+}
+
 Snapshot take_snapshot(Hex_map& map) {
   Lcc& m = map.lcc;
   Snapshot snap{export_hex_mesh(map), vertex_tags(map), count_cells(map).euler(), {}};
@@ -221,8 +228,7 @@ Collapse_report finish(Hex_map& map, Snapshot& snap, std::string reason, std::si
   r.vertices_before = vertices_before;
   r.reason = std::move(reason);
   if (!r.reason.empty()) {
-    build_hex_map(snap.arrays, map);  // roll back: the map as it was
-    set_vertex_tags(map, snap.tags);
+    rebuild(map, snap.arrays, snap.tags);  // roll back: the map as it was
     r.rebuilt = true;
   }
   r.done = r.reason.empty();
@@ -255,14 +261,12 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // forward[i] says whether chain[i] points from L_i to L_{i+1}.
   const std::size_t width = chain.size();
   std::vector<char> forward(width, 1);
-  const auto ends = [&](std::size_t k) {
-    return std::array<std::uint32_t, 2>{vertex_id(h.lcc, chain[k]), vertex_id(h.lcc, h.lcc.beta(chain[k], 1))};
-  };
-  std::vector<std::array<std::uint32_t, 2>> ends_before(width);
-  for (std::size_t i = 0; i < width; ++i) ends_before[i] = ends(i);
+  std::vector<std::array<std::uint32_t, 2>> ends(width);  // of chain[i], by vertex id
+  for (std::size_t i = 0; i < width; ++i)
+    ends[i] = {vertex_id(h.lcc, chain[i]), vertex_id(h.lcc, h.lcc.beta(chain[i], 1))};
   for (std::size_t i = 0; i < width; ++i) {
-    if (i + 1 < width) forward[i] = ends(i)[1] == ends(i + 1)[0] || ends(i)[1] == ends(i + 1)[1];
-    else if (i > 0) forward[i] = ends(i)[0] == ends(i - 1)[0] || ends(i)[0] == ends(i - 1)[1];
+    if (i + 1 < width) forward[i] = ends[i][1] == ends[i + 1][0] || ends[i][1] == ends[i + 1][1];
+    else if (i > 0) forward[i] = ends[i][0] == ends[i - 1][0] || ends[i][0] == ends[i - 1][1];
   }
   // Where the ends of an edge rank alike, the merged surface takes the
   // middle layer L_{T/2}: hex sheet i keeps its end toward it (sheet_of
@@ -308,22 +312,22 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // inverted hexes kept (the middle layer on a tie).
   bool on_middle = reason.empty(), rebuilt = false;
   if (reason.empty() && width > 1) {
-    const Hex_mesh middle_arrays = export_hex_mesh(h);
+    Hex_mesh middle_arrays = export_hex_mesh(h);
     const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
     if (inverted_middle > 0) {
       const Vertex_tags middle_tags = vertex_tags(h);
-      build_hex_map(snap.arrays, h);
-      set_vertex_tags(h, snap.tags);
+      rebuild(h, snap.arrays, snap.tags);
       rebuilt = true;
       Snapshot again = take_snapshot(h);  // flags the boundary and singular vertices again
-      // The chain's darts in the rebuilt map, by their ends' ids (kept by the rebuild).
+      // The chain's darts in the rebuilt map, by their ends' ids (kept by
+      // the rebuild), in the direction they had.
+      const auto directed = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
       std::unordered_map<std::uint64_t, std::size_t> chain_index;
-      for (std::size_t i = 0; i < width; ++i)
-        chain_index.emplace((std::uint64_t{ends_before[i][0]} << 32) | ends_before[i][1], i);
+      for (std::size_t i = 0; i < width; ++i) chain_index.emplace(directed(ends[i][0], ends[i][1]), i);
       std::vector<Dart> darts(width);
       std::size_t found = 0;
       for (auto d = h.lcc.darts().begin(); d != h.lcc.darts().end(); ++d) {
-        const auto key = (std::uint64_t{vertex_id(h.lcc, d)} << 32) | vertex_id(h.lcc, h.lcc.beta(d, 1));
+        const auto key = directed(vertex_id(h.lcc, d), vertex_id(h.lcc, h.lcc.beta(d, 1)));
         if (const auto it = chain_index.find(key); it != chain_index.end()) {
           darts[it->second] = d;
           chain_index.erase(it);
@@ -337,9 +341,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
       if (why.empty() && summarize_quality(export_hex_mesh(h)).inverted < inverted_middle) {
         on_middle = false;
       } else {
-        Hex_mesh arrays = middle_arrays;
-        build_hex_map(arrays, h);
-        set_vertex_tags(h, middle_tags);
+        rebuild(h, middle_arrays, middle_tags);
       }
     }
   }
@@ -461,8 +463,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
       for (std::size_t k = 0; k < candidates && collapses < o.max_collapses; ++k) {
         // Each trial on a fresh copy; candidate k of the same ranking.
         Hex_map trial;
-        build_hex_map(state.arrays, trial);
-        set_vertex_tags(trial, state.tags);
+        rebuild(trial, state.arrays, state.tags);
         const Singularity_structure ts = extract_singularity(trial);
         Base_complex tbc;
         extract_base_complex(trial, ts, tbc);
@@ -492,8 +493,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   chosen.trace.greedy_components_after = greedy.trace.components_after;
   chosen.trace.stopped = keep_greedy ? "search: greedy order kept (" + greedy.trace.stopped + ")"
                                             : "search: " + std::to_string(collapses) + " trial collapses";
-  build_hex_map(chosen.arrays, h);
-  set_vertex_tags(h, chosen.tags);
+  rebuild(h, chosen.arrays, chosen.tags);
   return chosen.trace;
 }
 

@@ -1,15 +1,16 @@
 #include <gtest/gtest.h>
-#include <cmath>
+
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
-#include "hexcmap/cmap/topology.h"
 #include "hexcmap/base_complex/base_complex.h"
-#include "hexcmap/sheets/sheets.h"
-#include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/cmap/topology.h"
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/sheets/sheets.h"
 #include "test_support.h"
 
 namespace hexcmap {
@@ -136,7 +137,6 @@ TEST(Collapse, RemovingTheOnlyHexIsRolledBack) {
   EXPECT_EQ(h.number_of_hexes(), 1u);
   EXPECT_VALID_HEX_MAP(h);
 }
-
 
 TEST(Collapse, BaseComplexSheetMergesOntoItsMiddleLayer) {
   // The pair offset by 4 layers: the candidate slabs are 4 layers wide.  Where
