@@ -1,5 +1,7 @@
 #include "hexcmap/collapse/collapse.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -252,6 +254,108 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
   return finish(map, snap, std::move(reason), vertices);
 }
 
+namespace {
+
+/// The merged surface of a base-complex sheet of width T as a height field
+/// over its columns (the chains of T parallel edges from L_0 to L_T): a
+/// column whose highest placement_rank is held by some of its vertices only
+/// is fixed at that vertex (the one nearest the middle), the others take
+/// heights h in [0, T] that minimise sum over neighbouring columns of
+/// (h_a - h_b)^2 + lambda sum (h - T/2)^2, so that the surface ramps between
+/// curves held on opposite sides instead of stepping, and goes to the
+/// middle layer away from them.  Every vertex of a column is moved to the
+/// point at height h along it and takes the origin of the column's vertex
+/// nearest h; the collapse then merges equal points.  Returns false (and
+/// changes nothing) when the columns cannot be followed.
+/// lambda: how fast the surface returns to the middle layer away from the
+/// held curves (about 1 / sqrt(lambda) columns).
+constexpr double merged_surface_stiffness = 0.05;
+
+bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward,
+                          double lambda) {
+  Lcc& m = h.lcc;
+  const std::size_t width = chain.size();
+  std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> next(width);
+  std::vector<std::uint32_t> starts, hexes;
+  for (std::size_t i = 0; i < width; ++i) {
+    const Sheet sheet = sheet_of(h, chain[i]);
+    for (const Dart e : sheet.edges) {
+      std::uint32_t a = vertex_id(m, e), b = vertex_id(m, m.beta(e, 1));
+      if (!forward[i]) std::swap(a, b);
+      next[i][a] = b;
+      if (i == 0) starts.push_back(a);
+    }
+    if (i == 0) hexes = sheet.hexes;
+  }
+  std::vector<std::vector<std::uint32_t>> columns;
+  std::unordered_map<std::uint32_t, std::size_t> column_of;
+  for (const std::uint32_t a : starts) {
+    std::vector<std::uint32_t> column{a};
+    for (std::size_t i = 0; i < width; ++i) {
+      const auto it = next[i].find(column.back());
+      if (it == next[i].end()) return false;
+      column.push_back(it->second);
+    }
+    column_of.emplace(a, columns.size());
+    columns.push_back(std::move(column));
+  }
+  std::vector<std::vector<std::size_t>> neighbours(columns.size());
+  for (const std::uint32_t hex : hexes) {
+    const auto corners = hex_corners(m, h.hex_darts[hex]);
+    for (const auto& e : hex_edges) {
+      const auto a = column_of.find(corners[e[0]]), b = column_of.find(corners[e[1]]);
+      if (a == column_of.end() || b == column_of.end()) continue;
+      neighbours[a->second].push_back(b->second);
+      neighbours[b->second].push_back(a->second);
+    }
+  }
+  const double T = static_cast<double>(width), middle = T / 2;
+  std::vector<double> height(columns.size(), middle);
+  std::vector<char> fixed(columns.size(), 0);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    std::sort(neighbours[c].begin(), neighbours[c].end());
+    neighbours[c].erase(std::unique(neighbours[c].begin(), neighbours[c].end()), neighbours[c].end());
+    std::vector<int> rank;
+    for (const std::uint32_t v : columns[c]) rank.push_back(placement_rank(m.info_of_attribute<0>(h.vertices[v]).flags));
+    const int top = *std::max_element(rank.begin(), rank.end());
+    if (std::count(rank.begin(), rank.end(), top) == static_cast<long>(rank.size())) continue;
+    double best = -1;
+    for (std::size_t i = 0; i < rank.size(); ++i)
+      if (rank[i] == top && (best < 0 || std::abs(i - middle) < std::abs(best - middle))) best = static_cast<double>(i);
+    height[c] = best;
+    fixed[c] = 1;
+  }
+  for (int sweep = 0; sweep < 4000; ++sweep) {
+    double change = 0;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (fixed[c]) continue;
+      double sum = lambda * middle;
+      for (const std::size_t n : neighbours[c]) sum += height[n];
+      const double hc = sum / (static_cast<double>(neighbours[c].size()) + lambda);
+      change = std::max(change, std::abs(hc - height[c]));
+      height[c] = hc;
+    }
+    if (change < 1e-4) break;
+  }
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const std::vector<std::uint32_t>& column = columns[c];
+    const double hc = std::clamp(height[c], 0.0, T);
+    const std::size_t low = std::min(static_cast<std::size_t>(hc), width - 1);
+    const double t = hc - static_cast<double>(low);
+    const auto& pa = m.point_of_vertex_attribute(h.vertices[column[low]]);
+    const auto& pb = m.point_of_vertex_attribute(h.vertices[column[low + 1]]);
+    const Map_point x(pa.x() + t * (pb.x() - pa.x()), pa.y() + t * (pb.y() - pa.y()), pa.z() + t * (pb.z() - pa.z()));
+    const std::uint32_t origin = m.info_of_attribute<0>(h.vertices[column[t < 0.5 ? low : low + 1]]).origin;
+    for (const std::uint32_t v : column) {
+      m.point_of_vertex_attribute(h.vertices[v]) = x;
+      m.info_of_attribute<0>(h.vertices[v]).origin = origin;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                             const Base_complex_sheet& bsheet) {
   const std::size_t vertices = h.number_of_vertices();
@@ -280,13 +384,19 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // The T hex sheets, each collapsed with its tie rule; `untouched` when
   // the first was refused before any change.
   bool untouched = false;
-  const auto collapse_chain = [&](const std::vector<Dart>& darts, const std::vector<Tie>& ties, std::size_t& removed) {
+  // `ramp`: the merged surface is first placed as a height field (ramps
+  // between curves held on opposite sides), once the first hex sheet may
+  // be collapsed; the tie rules then only choose which vertex survives at
+  // each (already merged) point.
+  const auto collapse_chain = [&](const std::vector<Dart>& darts, const std::vector<Tie>& ties, std::size_t& removed,
+                                  bool ramp) {
     std::string why;
     removed = 0;
     for (std::size_t i = 0; i < darts.size() && why.empty(); ++i) {
       // The chain's other edges lie in other hex sheets: their darts survive.
       const Sheet sheet = sheet_of(h, darts[i]);
       why = collapse_refusal(h, sheet);
+      if (why.empty() && i == 0 && ramp) place_merged_surface(h, darts, forward, merged_surface_stiffness);
       if (why.empty()) why = contract_sheet(h, sheet, ties[i]);
       if (!why.empty()) {
         why = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(darts.size()) + ": " + why;
@@ -297,7 +407,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
     return why;
   };
   std::size_t removed = 0;
-  std::string reason = collapse_chain(chain, tie, removed);
+  std::string reason = collapse_chain(chain, tie, removed, true);
   if (untouched) {
     Collapse_report r;  // refused before any change: nothing to roll back
     r.hexes_before = r.hexes_after = h.number_of_hexes();
@@ -306,10 +416,10 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
     return r;
   }
   if (reason.empty()) reason = check_after(h, snap, removed);
-  // The middle layer can leave hexes flat or inverted where the midpoint
+  // The height field can leave hexes flat or inverted where the midpoint
   // rule does not (a pillow's slanted columns): then the removal is done
   // again with midpoints, from the map as it was, and the result with fewer
-  // inverted hexes kept (the middle layer on a tie).
+  // inverted hexes kept (the height field on a tie).
   bool on_middle = reason.empty(), rebuilt = false;
   if (reason.empty() && width > 1) {
     Hex_mesh middle_arrays = export_hex_mesh(h);
@@ -335,7 +445,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
         }
       }
       std::size_t removed_midpoint = 0;
-      std::string why = found == width ? collapse_chain(darts, std::vector<Tie>(width, Tie::midpoint), removed_midpoint)
+      std::string why = found == width ? collapse_chain(darts, std::vector<Tie>(width, Tie::midpoint), removed_midpoint, false)
                                        : "a chain edge was not found after the rebuild";
       if (why.empty()) why = check_after(h, again, removed_midpoint);
       if (why.empty() && summarize_quality(export_hex_mesh(h)).inverted < inverted_middle) {

@@ -138,12 +138,12 @@ TEST(Collapse, RemovingTheOnlyHexIsRolledBack) {
   EXPECT_VALID_HEX_MAP(h);
 }
 
-TEST(Collapse, BaseComplexSheetMergesOntoItsMiddleLayer) {
-  // The pair offset by 4 layers: the candidate slabs are 4 layers wide.  Where
-  // the ends of a column rank alike, the merged vertex is the column's middle
-  // vertex (layer 2 of 0..4), at its place: every point of the result is a
-  // point of the mesh before, and z = 2 layers above the slab's bottom
-  // survives where the bottom and top planes of the slab do not.
+TEST(Collapse, BaseComplexSheetMergesOntoARampBetweenItsHeldCurves) {
+  // The pair offset by 4 layers: the slab between the two boxes' bottoms is
+  // 4 layers wide; A's bottom curves are held on its lower side, B's on its
+  // upper side.  The merged surface is a height field over the slab's
+  // columns: held columns stay at their held vertex, the others take heights
+  // between (a ramp), on the columns of the mesh before.
   test::Complex c(generate::offset_pillow_pair(2, 10, 4));
   const auto sheets = base_complex_sheets(c.bc, c.h, c.s);
   const auto slab = std::find_if(sheets.begin(), sheets.end(), [](const auto& b) { return b.candidate && b.width == 4; });
@@ -155,22 +155,34 @@ TEST(Collapse, BaseComplexSheetMergesOntoItsMiddleLayer) {
   std::vector<std::array<double, 3>> layer;  // the chain's vertices, L_0 .. L_4
   for (const Dart d : chain) layer.push_back(before.points[vertex_id(c.h.lcc, d)]);
   layer.push_back(before.points[vertex_id(c.h.lcc, c.h.lcc.beta(chain.back(), 1))]);
+  int axis = 0;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(layer[4][k] - layer[0][k]) > std::abs(layer[4][axis] - layer[0][axis])) axis = k;
+  const double lo = std::min(layer[0][axis], layer[4][axis]), hi = std::max(layer[0][axis], layer[4][axis]);
   const Collapse_report r = collapse_base_complex_sheet(c.h, c.bc, *slab);
   ASSERT_TRUE(r.done) << r.reason;
   EXPECT_TRUE(r.middle_layer);
   const Hex_mesh after = export_hex_mesh(c.h);
-  for (const auto& p : after.points) EXPECT_TRUE(old_points.count(p)) << p[0] << " " << p[1] << " " << p[2];
-  // The chain's ends are B-nodes (they may outrank the middle), so count
-  // the result's points by plane across the slab: along the chain's axis.
-  int axis = 0;
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(layer[4][k] - layer[0][k]) > std::abs(layer[4][axis] - layer[0][axis])) axis = k;
-  std::map<double, int> planes;
-  for (const auto& p : after.points) ++planes[p[axis]];
-  EXPECT_EQ(planes.count(layer[1][axis]), 0u);
-  EXPECT_EQ(planes.count(layer[3][axis]), 0u);
-  EXPECT_GT(planes[layer[2][axis]], planes[layer[0][axis]]);
-  EXPECT_GT(planes[layer[2][axis]], planes[layer[4][axis]]);
+  std::size_t ramp = 0;
+  for (const auto& p : after.points) {
+    if (old_points.count(p)) continue;
+    ++ramp;
+    // A new point lies inside the slab, on an old column (same place
+    // across the axis as an old point).
+    EXPECT_GT(p[axis], lo);
+    EXPECT_LT(p[axis], hi);
+    std::array<double, 3> q = p;
+    q[axis] = layer[0][axis];
+    bool on_column = false;
+    for (const auto& o : before.points) {
+      double d = 0;
+      for (int k = 0; k < 3; ++k)
+        if (k != axis) d = std::max(d, std::abs(o[k] - p[k]));
+      on_column = on_column || (d < 1e-9 && o[axis] >= lo && o[axis] <= hi);
+    }
+    EXPECT_TRUE(on_column) << p[0] << " " << p[1] << " " << p[2];
+  }
+  EXPECT_GT(ramp, 0u);  // the curves on opposite sides are joined by a ramp, not a step
 }
 
 TEST(Collapse, MiddleLayerFallsBackToMidpointsWhereItInvertsHexes) {

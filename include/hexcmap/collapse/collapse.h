@@ -34,8 +34,9 @@ struct Collapse_report {
   bool done = false;
   std::string reason;        ///< why it was refused or rolled back ("" when done)
   bool rebuilt = false;      ///< rolled back by rebuilding: Dart handles into the map are stale
-  /// collapse_base_complex_sheet, done: merged onto the middle layer (else
-  /// at midpoints, which left fewer hexes inverted).
+  /// collapse_base_complex_sheet, done: merged onto the height field (the
+  /// middle layer away from held curves; else at midpoints, which left
+  /// fewer hexes inverted).
   bool middle_layer = false;
   std::size_t hexes_before = 0, hexes_after = 0;
   std::size_t vertices_before = 0, vertices_after = 0;
@@ -63,12 +64,19 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 /// Removes a base-complex sheet of width T by collapsing the T hex sheets it
 /// is made of (the sheets of the T hex edges of one of its B-edges), one
 /// after the other, each checked.  If any one fails, the map is rebuilt as
-/// it was before the first: all or nothing.  Merged vertices are placed by
-/// placement_rank; where ranks tie, the T + 1 layers L_0 .. L_T of the
-/// sheet merge onto the middle layer L_{T/2}, which keeps its points and
-/// origins (for an odd T, L_{(T-1)/2} and L_{(T+1)/2} meet halfway): the
-/// merged surface lies on the mesh as it was, not on chords across the
-/// removed layers.  Where that leaves hexes inverted (scaled Jacobian <= 0),
+/// it was before the first: all or nothing.  The merged surface is a height
+/// field over the sheet's columns (the chains of T parallel edges through
+/// the layers L_0 .. L_T): a column whose highest placement_rank only some
+/// of its vertices hold stays at that vertex (the one nearest the middle);
+/// the other columns take the heights h in [0, T] that minimise
+///   sum over neighbouring columns (h_a - h_b)^2 + 0.05 sum (h - T/2)^2,
+/// so that curves held on opposite sides are joined by a ramp, not a step,
+/// and away from them (about 4 columns) the surface is the middle layer
+/// L_{T/2}.  Each merged vertex lies on its column at its height, with the
+/// origin of the column's vertex nearest it: the merged surface lies in the
+/// mesh as it was, not on chords across the removed layers.  (The tie rules
+/// of placement_rank then only choose which vertex survives.)  Where that
+/// leaves hexes inverted (scaled Jacobian <= 0),
 /// the removal is done again from the map as it was with equal ranks
 /// meeting at midpoints (one hex sheet after the other), and that result
 /// is kept if it has fewer inverted hexes (`middle_layer` says which; the
