@@ -256,6 +256,10 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
 
 namespace {
 
+/// lambda of place_merged_surface: how fast the surface returns to the
+/// middle layer away from the held curves (about 1 / sqrt(lambda) columns).
+constexpr double merged_surface_stiffness = 0.05;
+
 /// The merged surface of a base-complex sheet of width T as a height field
 /// over its columns (the chains of T parallel edges from L_0 to L_T): a
 /// column whose highest placement_rank is held by some of its vertices only
@@ -266,11 +270,8 @@ namespace {
 /// middle layer away from them.  Every vertex of a column is moved to the
 /// point at height h along it and takes the origin of the column's vertex
 /// nearest h; the collapse then merges equal points.  Returns false (and
-/// changes nothing) when the columns cannot be followed.
-/// lambda: how fast the surface returns to the middle layer away from the
-/// held curves (about 1 / sqrt(lambda) columns).
-constexpr double merged_surface_stiffness = 0.05;
-
+/// changes nothing) when the columns cannot be followed (the tie rules
+/// alone then place the merged vertices).
 bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward,
                           double lambda) {
   Lcc& m = h.lcc;

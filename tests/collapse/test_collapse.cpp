@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include "hexcmap/base_complex/base_complex.h"
@@ -171,8 +170,6 @@ TEST(Collapse, BaseComplexSheetMergesOntoARampBetweenItsHeldCurves) {
     // across the axis as an old point).
     EXPECT_GT(p[axis], lo);
     EXPECT_LT(p[axis], hi);
-    std::array<double, 3> q = p;
-    q[axis] = layer[0][axis];
     bool on_column = false;
     for (const auto& o : before.points) {
       double d = 0;
