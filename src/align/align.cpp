@@ -221,6 +221,62 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   return best.score;
 }
 
+/// Moves the map's vertices to `mesh.points` (same vertex ids).
+void set_points(Hex_map& h, const Hex_mesh& mesh) {
+  for (std::size_t v = 0; v < h.vertices.size(); ++v) {
+    const Point3& p = mesh.points[v];
+    h.lcc.point_of_vertex_attribute(h.vertices[v]) = Map_point(p[0], p[1], p[2]);
+  }
+}
+
+/// Step 2 in the greedy order with the geometry step after each removal
+/// (align.h, step 2'): a removal is kept when step 3 leaves no hex inverted
+/// (its positions are then the next removal's start); otherwise the map is
+/// rolled back and the candidate skipped.  Returns the trace; `output` and
+/// `result` are the geometry of the last removal kept.
+Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align_options& o, std::size_t max_removals,
+                                   const Removal_progress& progress, Hex_mesh& output,
+                                   std::optional<Geometry_score>& result, double& geometry_seconds) {
+  if (max_removals == 0) return remove_candidates(h, 0, o.alpha);  // counts only
+  Removal_trace trace;
+  std::set<Candidate_key> rejected;
+  std::size_t rolled_back = 0;
+  for (bool first = true; trace.steps.size() < max_removals; first = false) {
+    Hex_mesh before = export_hex_mesh(h);
+    const Vertex_tags before_tags = vertex_tags(h);
+    Removal_trace one = remove_candidates(h, 1, o.alpha, {}, rejected);
+    if (first) {
+      trace.components_before = trace.components_after = one.components_before;
+      trace.candidates_at_start = one.candidates_at_start;
+    }
+    trace.stopped = one.stopped;
+    if (one.steps.empty()) break;
+    Removal_step& step = one.steps.back();
+    Hex_mesh out = export_hex_mesh(h);
+    const auto t = Clock::now();
+    const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
+    geometry_seconds += since(t);
+    if (g.quality.inverted > 0) {
+      build_hex_map(before, h);
+      set_vertex_tags(h, before_tags);
+      rejected.insert(std::move(step.candidate));
+      ++rolled_back;
+      continue;
+    }
+    set_points(h, out);
+    output = std::move(out);
+    result = g;
+    trace.steps.push_back(std::move(step));
+    trace.components_after = one.components_after;
+    if (progress) progress(trace.steps.back(), trace.steps.size());
+  }
+  if (trace.steps.size() >= max_removals) trace.stopped = "reached the limit of " + std::to_string(max_removals) + " removals";
+  if (rolled_back > 0)
+    trace.stopped += "; " + std::to_string(rolled_back) + " removal" + (rolled_back > 1 ? "s" : "") +
+                     " rolled back (the geometry step left hexes inverted)";
+  return trace;
+}
+
 /// Tells Align_options::stage, when set, that stage `s` starts.
 void stage(const Align_options& o, const std::string& s) {
   if (o.stage) o.stage(s);
@@ -249,7 +305,15 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   const Removal_progress progress = [&](const Removal_step& s, std::size_t n) {
     if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
   };
-  if (search) {
+  if (!search && ref && o.check_each_removal) {
+    run.trace = remove_with_geometry(h, *ref, o, max_removals, progress, run.output, run.result, run.seconds_geometry);
+    run.seconds_removals = since(t1) - run.seconds_geometry;
+    run.hexes_after_removals = h.number_of_hexes();
+    if (!run.result) {
+      run.output = export_hex_mesh(h);
+      return run;
+    }
+  } else if (search) {
     Search_options so;
     so.max_removals = max_removals;
     so.alpha = o.alpha;
@@ -260,15 +324,16 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   } else {
     run.trace = remove_candidates(h, max_removals, o.alpha, progress);
   }
-  run.seconds_removals = since(t1);
-  run.hexes_after_removals = h.number_of_hexes();
-  run.output = export_hex_mesh(h);
-  if (!ref || run.trace.steps.empty()) return run;
-
-  stage(o, "geometry");
-  const auto t2 = Clock::now();
-  run.result = restore_geometry(*ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, run.output);
-  run.seconds_geometry = since(t2);
+  if (!run.result) {
+    run.seconds_removals = since(t1);
+    run.hexes_after_removals = h.number_of_hexes();
+    run.output = export_hex_mesh(h);
+    if (!ref || run.trace.steps.empty()) return run;
+    stage(o, "geometry");
+    const auto t2 = Clock::now();
+    run.result = restore_geometry(*ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, run.output);
+    run.seconds_geometry = since(t2);
+  }
   // Step 2b only where the result is untangled but misses a target: the
   // removals left the surface too coarse.  Sheets are split in the
   // restored geometry, which step 3 then restores again; the better
@@ -277,10 +342,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   if (o.refine && run.result->quality.inverted == 0 && run.result->misses > 0) {
     stage(o, "refinement");
     const auto t3 = Clock::now();
-    for (std::size_t v = 0; v < h.vertices.size(); ++v) {
-      const Point3& p = run.output.points[v];
-      h.lcc.point_of_vertex_attribute(h.vertices[v]) = Map_point(p[0], p[1], p[2]);
-    }
+    set_points(h, run.output);
     std::size_t splits = 0;
     const std::size_t target = o.target_hexes ? o.target_hexes : ref->mesh.hexes.size();
     const Split_vertices split = refine_to_target(h, ref->edge_lengths, target, o.min_stretch, splits);

@@ -463,11 +463,13 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
 }
 
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,
-                                const Removal_progress& progress) {
+                                const Removal_progress& progress, const std::set<Candidate_key>& skip) {
   Removal_trace trace;
-  // Candidates whose collapse failed, by their hexes (ids survive a rebuild).
-  std::set<std::vector<std::uint32_t>> failed;
+  // Candidates whose collapse failed (ids survive a rebuild), and those the
+  // caller skips.
+  std::set<Candidate_key> failed = skip;
   std::size_t reported = 0;  // removals already passed to `progress`
+  bool counted = false;      // candidates_at_start set
   for (;;) {
     const Singularity_structure s = extract_singularity(h);
     Base_complex bc;
@@ -491,18 +493,18 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
     const auto sheets = base_complex_sheets(bc, h, s, alpha);
     std::size_t candidates = 0;
     for (const auto& b : sheets) candidates += b.candidate;
-    if (trace.steps.empty() && failed.empty()) trace.candidates_at_start = candidates;
+    if (!counted) trace.candidates_at_start = candidates, counted = true;
     bool removed = false, rebuilt = false;
     for (const auto& b : sheets) {
       if (!b.candidate) break;  // ranked: candidates first
-      std::vector<std::uint32_t> key;
+      Candidate_key key;
       for (const std::uint32_t block : b.sheet.hexes)
         for (const Dart d : block_hexes(bc, h, block)) key.push_back(hex_id(h.lcc, d));
       std::sort(key.begin(), key.end());
       if (failed.count(key)) continue;
       const Collapse_report r = collapse_base_complex_sheet(h, bc, b);
       if (r.done) {
-        trace.steps.push_back({b.width, h.number_of_hexes(), 0, b.weight});
+        trace.steps.push_back({b.width, h.number_of_hexes(), 0, b.weight, std::move(key)});
         removed = true;
         break;
       }

@@ -375,6 +375,10 @@ int main(int argc, char** argv) {
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
   bool no_refine = false;
   align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
+  bool geometry_once = false;
+  align_cmd->add_flag("--geometry-once", geometry_once,
+                      "greedy: restore the geometry once after all removals, and keep a removal it leaves hexes "
+                      "inverted after (default: after every removal, rolling such a removal back)");
   align_cmd->add_option("--target-hexes", align_options.target_hexes,
                         "hex count the refinement aims at when it runs (default: the input's)");
   align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
@@ -432,6 +436,7 @@ int main(int argc, char** argv) {
       align_options.search = order == "search";
       align_options.optimize = !no_optimize;
       align_options.refine = !no_refine;
+      align_options.check_each_removal = !geometry_once;
       align_options.stage = [&](const std::string& stage) { announce(stage); };
       align_options.progress = [&](const Align_step& s) {
         std::cerr << "[hexcmap] removal " << s.removal << ": width " << s.width << ", W " << fixed(s.weight, 0)

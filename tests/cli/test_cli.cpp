@@ -238,6 +238,20 @@ TEST_F(Cli, AlignRemovesAnOffsetPairAndTheWrittenMeshChecksOut) {
   EXPECT_NE(text.str().find("component"), std::string::npos);
 }
 
+TEST_F(Cli, AlignGeometryOnceKeepsEveryRemoval) {
+  // --geometry-once: one geometry step after all removals; on the pair it
+  // removes what the default (geometry after each removal) removes.
+  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
+  const Cli_run once = run("align --json --geometry-once " + path("pair.mesh") + " -o " + path("once.mesh"));
+  ASSERT_EQ(once.status, 0) << once.err;
+  const Cli_run each = run("align --json " + path("pair.mesh") + " -o " + path("each.mesh"));
+  ASSERT_EQ(each.status, 0) << each.err;
+  const auto a = nlohmann::json::parse(once.out), b = nlohmann::json::parse(each.out);
+  EXPECT_EQ(a["components_after"], 57);
+  EXPECT_EQ(a["candidates_removed"], b["candidates_removed"]);
+  EXPECT_EQ(a["inverted_after"], 0);
+}
+
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
   const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));

@@ -137,6 +137,30 @@ TEST(Collapse, RemovingTheOnlyHexIsRolledBack) {
   EXPECT_VALID_HEX_MAP(h);
 }
 
+TEST(Collapse, RemovalLoopPassesOverSkippedCandidates) {
+  // The first removal names its candidate (its hexes); skipped, the loop
+  // removes another one; with both skipped, neither is removed.
+  const Hex_mesh pair = generate::offset_pillow_pair(1, 5, 2);
+  test::Complex first(pair);
+  const Removal_trace t = remove_candidates(first.h, 1);
+  ASSERT_EQ(t.steps.size(), 1u);
+  const Candidate_key key = t.steps[0].candidate;
+  ASSERT_FALSE(key.empty());
+  EXPECT_TRUE(std::is_sorted(key.begin(), key.end()));
+  EXPECT_EQ(first.h.number_of_hexes() + key.size(), pair.hexes.size());
+  test::Complex second(pair);
+  const Removal_trace u = remove_candidates(second.h, 1, 6.0, {}, {key});
+  ASSERT_EQ(u.steps.size(), 1u);
+  EXPECT_NE(u.steps[0].candidate, key);
+  EXPECT_EQ(u.candidates_at_start, t.candidates_at_start);
+  test::Complex third(pair);
+  const Removal_trace v = remove_candidates(third.h, 1, 6.0, {}, {key, u.steps[0].candidate});
+  for (const Removal_step& step : v.steps) {
+    EXPECT_NE(step.candidate, key);
+    EXPECT_NE(step.candidate, u.steps[0].candidate);
+  }
+}
+
 TEST(Collapse, BaseComplexSheetMergesOntoARampBetweenItsHeldCurves) {
   // The pair offset by 4 layers: the slab between the two boxes' bottoms is
   // 4 layers wide; A's bottom curves are held on its lower side, B's on its

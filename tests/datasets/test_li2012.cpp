@@ -182,21 +182,20 @@ TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
 // `hexcmap align` (greedy) end to end: components, the singularity kept on
 // the output rebuilt from its arrays, and the geometry.  The acceptance
 // targets are min >= 0.25, mean >= 0.85, no inverted hex, Hausdorff ratio <=
-// 0.01.  Fandisk (with the sheet splits of step 2b), Bone (with the coverage
-// repair), Rod, Hanger and Joint meet all of them.  Sculpture-A loses 70% of
-// its hexes to six wide collapses; its geometry is not checked here (README,
-// limits).
+// 0.01.  Fandisk (with the sheet splits of step 2b), Bone, Rod, Hanger,
+// Joint and Sculpture-A meet all of them.  Sculpture-A stops at 21
+// components: the geometry step leaves hexes inverted after its sixth
+// greedy removal (width 20, which would give 18), so that removal is rolled
+// back (README, limits).
 TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
   struct Row {
     const char* file;
     std::size_t components;
-    bool geometry;
   };
-  const Row rows[] = {{"fandisk/fandisk.mesh", 30, true}, {"bone/bone.mesh", 48, true},
-                      {"rod/rod.mesh", 33, true},         {"hanger/hanger.mesh", 41, true},
-                      {"joint/joint.mesh", 63, true},     {"sculpture/sculpture-A.mesh", 18, false}};
+  const Row rows[] = {{"fandisk/fandisk.mesh", 30}, {"bone/bone.mesh", 48},   {"rod/rod.mesh", 33},
+                      {"hanger/hanger.mesh", 41},   {"joint/joint.mesh", 63}, {"sculpture/sculpture-A.mesh", 21}};
   for (const Row& r : rows) {
     const auto path = li2012_file(root, r.file);
     const Hex_mesh mesh = io::read_mesh(path.string());
@@ -205,7 +204,6 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
     EXPECT_EQ(a.components_after, r.components) << r.file;
     EXPECT_TRUE(a.singularity_preserved) << r.file;
     EXPECT_TRUE(a.components_confirmed) << r.file;
-    if (!r.geometry) continue;
     EXPECT_EQ(a.sj_after.inverted, 0u) << r.file;
     EXPECT_GE(a.sj_after.min, 0.25) << r.file;
     EXPECT_GE(a.sj_after.mean, 0.85) << r.file;

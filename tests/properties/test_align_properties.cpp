@@ -72,5 +72,24 @@ RC_GTEST_PROP(AlignProperties, OffsetPillowPairIsAlignedWithGoodGeometry, ()) {
   RC_ASSERT(r.hausdorff_ratio <= 0.01);
 }
 
+TEST(Align, GeometryAfterEachRemovalKeepsTheRemovalsItUntangles) {
+  // On the pair every removal can be untangled: restoring the geometry
+  // after each one (the default) and once at the end remove the same
+  // candidates, and neither leaves a hex inverted.
+  const Hex_mesh m = generate::offset_pillow_pair(1, 5, 2);
+  Hex_mesh each_out, once_out;
+  const Align_report each = align(m, each_out);
+  Align_options once;
+  once.check_each_removal = false;
+  const Align_report at_end = align(m, once_out, once);
+  EXPECT_EQ(each.candidates_removed, at_end.candidates_removed);
+  EXPECT_EQ(each.components_after, 57u);
+  EXPECT_EQ(at_end.components_after, 57u);
+  EXPECT_EQ(each.sj_after.inverted, 0u);
+  EXPECT_EQ(at_end.sj_after.inverted, 0u);
+  EXPECT_EQ(each.stopped.find("rolled back"), std::string::npos) << each.stopped;
+  EXPECT_TRUE(each.singularity_preserved);
+}
+
 }  // namespace
 }  // namespace hexcmap

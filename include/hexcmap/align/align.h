@@ -9,6 +9,11 @@
 //     so that a collapse keeps corners and feature curves where they were;
 //  2. removals: greedy (remove_candidates) or the beam search
 //     (search_removals), at most `max_removals` (the paper's p);
+//  2'. greedy with `check_each_removal` (the default): one removal at a
+//     time, step 3 after each, the next removal from its positions; a
+//     removal after which step 3 leaves hexes inverted is rolled back (the
+//     map rebuilt as it was) and its candidate skipped (remove_candidates'
+//     `skip`), and the loop goes on; Align_report::stopped counts them;
 //  2b. refinement (collapse/refine.h), when the result of step 3 misses a
 //     geometry target: the most stretched hex sheets are split until the
 //     hex count is back near a target (default: the input's), as the
@@ -58,6 +63,9 @@ struct Align_options {
   std::size_t max_collapses = 400;  ///< budget of the search
   double feature_angle = 35.0;     ///< degrees; see detect_features
   bool optimize = true;            ///< step 3 (off: positions as the collapse leaves them)
+  /// Greedy order with `optimize`: step 3 after every removal (step 2'),
+  /// and a removal it leaves hexes inverted after is rolled back.
+  bool check_each_removal = true;
   /// The geometry targets: step 3 tries a second untangling (with the
   /// coverage term) when the first leaves inverted hexes or misses
   /// `hausdorff_target`; step 2b is tried when the result misses one of

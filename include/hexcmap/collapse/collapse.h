@@ -10,8 +10,11 @@
 // is rebuilt from the arrays it had before, so nothing is lost.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "hexcmap/cmap/hex_map.h"
 #include "hexcmap/io/hex_mesh.h"
@@ -85,10 +88,16 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                             const Base_complex_sheet& bsheet);
 
+/// A candidate by the ids of its hexes, sorted: ids are kept by a rollback
+/// (the map is rebuilt from its arrays), so a key names the same candidate
+/// in the map as it was.
+using Candidate_key = std::vector<std::uint32_t>;
+
 /// One step of the greedy loop (§4.1) as recorded by `remove_candidates`.
 struct Removal_step {
   std::size_t width = 0, hexes_after = 0, components_after = 0;
   double weight = 0;
+  Candidate_key candidate;  ///< the removed candidate, as before the removal
 };
 
 struct Removal_trace {
@@ -105,10 +114,12 @@ struct Removal_trace {
 /// refused or rolled back), re-extract S and B, repeat until no candidate is
 /// left or `max_removals` are done.  Merged vertices are placed by the rule
 /// of collapse_sheet; no smoothing or untangling is done here.
-/// `progress`, when given, is called after each removal.
+/// `progress`, when given, is called after each removal.  Candidates in
+/// `skip` (keys in the map as it is on entry) are passed over, as if their
+/// collapse had failed: the caller rejected them (align's geometry check).
 using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
-                                const Removal_progress& progress = {});
+                                const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {});
 
 /// `--order search`: a beam search over removal orders.  From each of the
 /// `beam_width` best states (fewest components, then lowest sum of W) every
