@@ -221,6 +221,11 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   return best.score;
 }
 
+/// Tells Align_options::stage, when set, that stage `s` starts.
+void stage(const Align_options& o, const std::string& s) {
+  if (o.stage) o.stage(s);
+}
+
 /// Moves the map's vertices to `mesh.points` (same vertex ids).
 void set_points(Hex_map& h, const Hex_mesh& mesh) {
   for (std::size_t v = 0; v < h.vertices.size(); ++v) {
@@ -252,11 +257,14 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     trace.stopped = one.stopped;
     if (one.steps.empty()) break;
     Removal_step& step = one.steps.back();
+    const std::string name = "removal " + std::to_string(trace.steps.size() + 1);
+    stage(o, "geometry after " + name);
     Hex_mesh out = export_hex_mesh(h);
     const auto t = Clock::now();
     const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
     geometry_seconds += since(t);
     if (g.quality.inverted > 0) {
+      stage(o, name + " rolled back (" + std::to_string(g.quality.inverted) + " hexes left inverted); next candidate");
       build_hex_map(before, h);
       set_vertex_tags(h, before_tags);
       rejected.insert(std::move(step.candidate));
@@ -275,11 +283,6 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     trace.stopped += "; " + std::to_string(rolled_back) + " removal" + (rolled_back > 1 ? "s" : "") +
                      " rolled back (the geometry step left hexes inverted)";
   return trace;
-}
-
-/// Tells Align_options::stage, when set, that stage `s` starts.
-void stage(const Align_options& o, const std::string& s) {
-  if (o.stage) o.stage(s);
 }
 
 /// Steps 2-3 (and 2b) once, from the flagged input map `start`, with at
