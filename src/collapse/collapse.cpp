@@ -505,6 +505,7 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
       const Collapse_report r = collapse_base_complex_sheet(h, bc, b);
       if (r.done) {
         trace.steps.push_back({b.width, h.number_of_hexes(), 0, b.weight, std::move(key)});
+        failed.clear();  // the removal renumbered the hexes: old keys name nothing now
         removed = true;
         break;
       }

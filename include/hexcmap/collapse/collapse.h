@@ -115,8 +115,9 @@ struct Removal_trace {
 /// left or `max_removals` are done.  Merged vertices are placed by the rule
 /// of collapse_sheet; no smoothing or untangling is done here.
 /// `progress`, when given, is called after each removal.  Candidates in
-/// `skip` (keys in the map as it is on entry) are passed over, as if their
-/// collapse had failed: the caller rejected them (align's geometry check).
+/// `skip` (keys in the map as it is on entry) are passed over until the
+/// first removal (which renumbers the hexes), as if their collapse had
+/// failed: the caller rejected them (align's geometry check).
 using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
                                 const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {});
