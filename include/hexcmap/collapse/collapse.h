@@ -97,7 +97,9 @@ using Candidate_key = std::vector<std::uint32_t>;
 struct Removal_step {
   std::size_t width = 0, hexes_after = 0, components_after = 0;
   double weight = 0;
-  Candidate_key candidate;  ///< the removed candidate, as before the removal
+  /// The removed candidate, as before the removal (remove_candidates only;
+  /// empty in the steps of search_removals' trace).
+  Candidate_key candidate;
 };
 
 struct Removal_trace {
