@@ -107,18 +107,32 @@ double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
   return hausdorff_ratio(mesh, Boundary_surface(reference));
 }
 
-Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b) {
+std::vector<Point3> Boundary_surface::fine_samples(int steps) const {
+  std::vector<Point3> out;
+  out.reserve(tree_->triangles.size() * static_cast<std::size_t>((steps + 1) * (steps + 2) / 2));
+  for (const Triangle& t : tree_->triangles)
+    for (int i = 0; i <= steps; ++i)
+      for (int j = 0; i + j <= steps; ++j) {
+        const double u = static_cast<double>(i) / steps, w = static_cast<double>(j) / steps;
+        Point3 p;
+        for (int k = 0; k < 3; ++k) p[k] = (1 - u - w) * t[0][k] + u * t[1][k] + w * t[2][k];
+        out.push_back(p);
+      }
+  return out;
+}
+
+Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b, int steps) {
   Hausdorff_halves h;
-  for (const Point3& p : a.samples()) h.a_to_b = std::max(h.a_to_b, b.distance(p));
-  for (const Point3& p : b.samples()) {
+  for (const Point3& p : a.fine_samples(steps)) h.a_to_b = std::max(h.a_to_b, b.distance(p));
+  for (const Point3& p : b.fine_samples(steps)) {
     const double d = a.distance(p);
     if (d > h.b_to_a) h.b_to_a = d, h.farthest_of_b = p;
   }
   return h;
 }
 
-double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& b) {
-  const double d = hausdorff_halves(Boundary_surface(mesh), b).max();
+double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& b, int steps) {
+  const double d = hausdorff_halves(Boundary_surface(mesh), b, steps).max();
   return b.diagonal() > 0 ? d / b.diagonal() : 0;
 }
 

@@ -114,7 +114,7 @@ std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, c
   // The mesh's own boundary and its distances to the reference, rebuilt
   // once per evaluated trial and kept with the move that is kept.
   auto own = std::make_unique<const Boundary_surface>(mesh);
-  Hausdorff_halves current = hausdorff_halves(*own, reference);
+  Hausdorff_halves current = hausdorff_halves(*own, reference, Hausdorff_steps::search);
   // Only the reference-to-mesh half is repaired: once it is within
   // `tolerance`, whatever is left of the distance is the other half.
   for (int trials = 0; trials < max_trials && current.b_to_a > tolerance;) {
@@ -137,7 +137,7 @@ std::size_t cover_reference(Hex_mesh& mesh, const Boundary_surface& reference, c
         if (after.inverted == 0 && after.min >= std::min(min_sj, before.min)) {
           ++trials;
           auto next = std::make_unique<const Boundary_surface>(mesh);
-          const Hausdorff_halves d = hausdorff_halves(*next, reference);
+          const Hausdorff_halves d = hausdorff_halves(*next, reference, Hausdorff_steps::search);
           if (d.max() < current.max()) {
             own = std::move(next);
             current = d;

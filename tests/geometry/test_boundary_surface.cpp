@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -43,6 +44,29 @@ TEST(BoundarySurface, HausdorffRatio) {
   generate::random_rigid_transform(a2, rng);
   generate::random_rigid_transform(b2, rng2);
   EXPECT_NEAR(hausdorff_ratio(b2, a2) * Boundary_surface(a2).diagonal(), 0.3, 1e-9);
+}
+
+TEST(BoundarySurface, HausdorffSamplesBetweenVerticesAndCentroids) {
+  // b: the box [0,2]x[0,1]x[0,1] as two hexes; a: the same with the two top
+  // vertices at x = 1 raised to a ridge at z = 1.5.  b's edge (1, y, 1) lies
+  // 1/sqrt(5) below a's roof, farther than any of b's vertices or quad
+  // centroids (its top centroids lie 0.5/sqrt(5) below it).
+  const Hex_mesh b = generate::grid(2, 1, 1);
+  Hex_mesh a = b;
+  for (auto& p : a.points)
+    if (p[0] == 1 && p[2] == 1) p[2] = 1.5;
+  const Boundary_surface sa(a), sb(b);
+  const Hausdorff_halves h = hausdorff_halves(sa, sb);
+  EXPECT_NEAR(h.b_to_a, 1 / std::sqrt(5.0), 1e-9);
+  EXPECT_NEAR(h.farthest_of_b[0], 1.0, 1e-9);
+  EXPECT_NEAR(h.farthest_of_b[2], 1.0, 1e-9);
+  EXPECT_NEAR(h.a_to_b, 0.5, 1e-9);  // the ridge
+  double old = 0;  // what vertices and centroids alone see
+  for (const Point3& p : sb.samples()) old = std::max(old, sa.distance(p));
+  EXPECT_LT(old, h.b_to_a - 0.1);
+  // The coarser grid of the geometry step's comparisons holds the midpoint too.
+  EXPECT_NEAR(hausdorff_halves(sa, sb, Hausdorff_steps::search).b_to_a, 1 / std::sqrt(5.0), 1e-9);
+  EXPECT_EQ(sb.fine_samples(2).size(), boundary_quads(b).size() * 4 * 6);
 }
 
 }  // namespace

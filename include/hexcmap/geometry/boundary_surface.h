@@ -41,8 +41,15 @@ class Boundary_surface {
   Point3 closest_point(const Point3& p, Location& where) const;
   /// Length of the diagonal of the surface's bounding box.
   double diagonal() const { return diagonal_; }
-  /// Points that sample the surface: its vertices and quad centroids.
+  /// Points that sample the surface: its vertices and quad centroids (what
+  /// the untangler's coverage term and the coverage repair pull toward).
   const std::vector<Point3>& samples() const { return samples_; }
+  /// Points that sample the surface for measuring it: each triangle on a
+  /// barycentric grid of `steps` per edge, so its corners, edge points
+  /// (midpoints included for even steps) and inner points.  Vertices and
+  /// centroids alone miss where two surfaces part between them (on the
+  /// Li et al. meshes by up to half the distance).  \pre steps >= 1
+  std::vector<Point3> fine_samples(int steps) const;
 
  private:
   struct Tree;
@@ -52,22 +59,34 @@ class Boundary_surface {
   double diagonal_ = 0;
 };
 
+/// Grid steps of the Hausdorff measure: `measure` for what is reported,
+/// `search` for the comparisons inside the geometry step (4 times fewer
+/// distance queries).  On the Li et al. results, 32 steps move the reported
+/// ratio by at most 0.0001; 4 steps give up to 0.0005 less, and the old
+/// samples (vertices and quad centroids) up to 0.0037 less (Fandisk 0.0053
+/// against 0.0090).
+struct Hausdorff_steps {
+  static constexpr int measure = 8, search = 4;
+};
+
 /// The two halves of the sampled Hausdorff distance between surfaces a and
-/// b (each one's samples against the other), not scaled, and the sample of
-/// b farthest from a (the first of them, in samples() order).
+/// b (each one's fine_samples(steps) against the other's triangles), not
+/// scaled, and the sample of b farthest from a (the first of them, in
+/// fine_samples() order).
 struct Hausdorff_halves {
   double a_to_b = 0, b_to_a = 0;
   Point3 farthest_of_b{};
   double max() const { return a_to_b > b_to_a ? a_to_b : b_to_a; }
 };
-Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b);
+Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b,
+                                  int steps = Hausdorff_steps::measure);
 
 /// Sampled symmetric Hausdorff distance between the boundaries of two
-/// meshes (each one's samples against the other's surface), divided by the
+/// meshes (hausdorff_halves), divided by the
 /// bounding-box diagonal of `reference`'s boundary.
 double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference);
 /// The same against a reference surface already built (its AABB tree is
-/// not built again).
-double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& reference);
+/// not built again), on a grid of `steps`.
+double hausdorff_ratio(const Hex_mesh& mesh, const Boundary_surface& reference, int steps = Hausdorff_steps::measure);
 
 }  // namespace hexcmap
