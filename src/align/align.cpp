@@ -155,7 +155,7 @@ struct Geometry_score {
 };
 
 Geometry_score score(const Hex_mesh& out, const Reference& ref, const Align_options& o) {
-  Geometry_score g{summarize_quality(out), 0, hausdorff_ratio(out, ref.surface, Hausdorff_steps::search)};
+  Geometry_score g{summarize_quality(out), 0, hausdorff_ratio(out, ref.surface)};
   g.misses = (g.hausdorff > o.hausdorff_target) + (g.quality.min < o.sj_min_target) + (g.quality.mean < o.sj_mean_target);
   return g;
 }
@@ -447,9 +447,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
   r.hexes_after = output.hexes.size();
   r.sj_after = run.result ? run.result->quality : summarize_quality(output);
-  // Measured again on the finer grid (the geometry step compares on the
-  // coarser one, Hausdorff_steps).
-  r.hausdorff_ratio = ref ? hausdorff_ratio(output, ref->surface) : hausdorff_ratio(output, input);
+  r.hausdorff_ratio = run.result ? run.result->hausdorff : hausdorff_ratio(output, input);
   r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
                                    static_cast<double>(r.components_before)
                              : 0.0;

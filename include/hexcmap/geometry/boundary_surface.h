@@ -59,9 +59,9 @@ class Boundary_surface {
   double diagonal_ = 0;
 };
 
-/// Grid steps of the Hausdorff measure: `measure` for what is reported,
-/// `search` for the comparisons inside the geometry step (4 times fewer
-/// distance queries).  On the Li et al. results, 32 steps move the reported
+/// Grid steps of the Hausdorff measure: `measure` for what is reported and
+/// for the geometry step's scores, `search` for the coverage repair's many
+/// trial moves (cover_reference; 3 times fewer distance queries).  On the Li et al. results, 32 steps move the reported
 /// ratio by at most 0.0001; 4 steps give up to 0.0005 less, and the old
 /// samples (vertices and quad centroids) up to 0.0037 less (Fandisk 0.0053
 /// against 0.0090).
