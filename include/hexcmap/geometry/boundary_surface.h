@@ -47,8 +47,9 @@ class Boundary_surface {
   /// Points that sample the surface for measuring it: each triangle on a
   /// barycentric grid of `steps` per edge, so its corners, edge points
   /// (midpoints included for even steps) and inner points.  Vertices and
-  /// centroids alone miss where two surfaces part between them (on the
-  /// Li et al. meshes by up to half the distance).  \pre steps >= 1
+  /// centroids alone miss where two surfaces part between them (on Fandisk's
+  /// alignment, 0.0053 of the diagonal where the distance is 0.0090).
+  /// \pre steps >= 1
   std::vector<Point3> fine_samples(int steps) const;
 
  private:
@@ -61,10 +62,9 @@ class Boundary_surface {
 
 /// Grid steps of the Hausdorff measure: `measure` for what is reported and
 /// for the geometry step's scores, `search` for the coverage repair's many
-/// trial moves (cover_reference; 3 times fewer distance queries).  On the Li et al. results, 32 steps move the reported
-/// ratio by at most 0.0001; 4 steps give up to 0.0005 less, and the old
-/// samples (vertices and quad centroids) up to 0.0037 less (Fandisk 0.0053
-/// against 0.0090).
+/// trial moves (cover_reference; 3 times fewer distance queries).  On the
+/// alignments of Li et al. meshes checked, 32 steps move the ratio by at
+/// most 0.0001 from `measure`; `search` gives up to 0.0005 less.
 struct Hausdorff_steps {
   static constexpr int measure = 8, search = 4;
 };
@@ -82,8 +82,8 @@ Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surf
                                   int steps = Hausdorff_steps::measure);
 
 /// Sampled symmetric Hausdorff distance between the boundaries of two
-/// meshes (hausdorff_halves), divided by the
-/// bounding-box diagonal of `reference`'s boundary.
+/// meshes (hausdorff_halves), divided by the bounding-box diagonal of
+/// `reference`'s boundary.
 double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference);
 /// The same against a reference surface already built (its AABB tree is
 /// not built again), on a grid of `steps`.
