@@ -32,7 +32,8 @@ gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)
 add_executable(test_properties properties/test_hex_map_properties.cpp
   properties/test_base_complex_properties.cpp
   properties/test_collapse_properties.cpp
-  properties/test_align_properties.cpp)
+  properties/test_align_properties.cpp
+  properties/test_geometry_properties.cpp)
 target_include_directories(test_properties PRIVATE support)
 target_link_libraries(test_properties PRIVATE hexcmap::hexcmap rapidcheck rapidcheck_gtest
                       GTest::gtest_main hexcmap_warnings)
