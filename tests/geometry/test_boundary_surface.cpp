@@ -61,8 +61,10 @@ TEST(BoundarySurface, HausdorffSamplesBetweenVerticesAndCentroids) {
   EXPECT_NEAR(h.farthest_of_b[0], 1.0, 1e-9);
   EXPECT_NEAR(h.farthest_of_b[2], 1.0, 1e-9);
   EXPECT_NEAR(h.a_to_b, 0.5, 1e-9);  // the ridge
-  double old = 0;  // what vertices and centroids alone see
+  // What vertices and centroids alone see (samples(): the grid of 1 step).
+  double old = 0;
   for (const Point3& p : sb.samples()) old = std::max(old, sa.distance(p));
+  EXPECT_DOUBLE_EQ(hausdorff_halves(sa, sb, 1).b_to_a, old);
   EXPECT_LT(old, h.b_to_a - 0.1);
   // The coarser grid of the geometry step's comparisons holds the midpoint too.
   EXPECT_NEAR(hausdorff_halves(sa, sb, Hausdorff_steps::search).b_to_a, 1 / std::sqrt(5.0), 1e-9);

@@ -36,12 +36,9 @@ RC_GTEST_PROP(GeometryProperties, HausdorffIgnoresLabelsSwapsHalvesAndBoundsTheO
   const Hausdorff_halves ab = hausdorff_halves(sa, sb), ba = hausdorff_halves(sb, sa);
   RC_ASSERT(std::abs(ab.a_to_b - ba.b_to_a) < 1e-12);
   RC_ASSERT(std::abs(ab.b_to_a - ba.a_to_b) < 1e-12);
-  double old = 0;
-  for (const Point3& p : sa.samples()) old = std::max(old, sb.distance(p));
-  for (const Point3& p : sb.samples()) old = std::max(old, sa.distance(p));
-  RC_ASSERT(ab.max() >= old - 1e-12);
-  // Relabelled (vertex ids permuted, hexes shuffled) and
-  // moved rigidly together: the same distance.
+  RC_ASSERT(ab.max() >= hausdorff_halves(sa, sb, 1).max() - 1e-12);  // the old samples: the grid of 1 step
+  // Relabelled (vertex ids permuted, hexes shuffled) and moved rigidly
+  // together: the same distance.
   Hex_mesh a2 = a, b2 = b;
   const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
   std::mt19937_64 ra(seed), rb(seed);

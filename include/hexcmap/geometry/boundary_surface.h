@@ -48,7 +48,8 @@ class Boundary_surface {
   /// barycentric grid of `steps` per edge, so its corners, edge points
   /// (midpoints included for even steps) and inner points.  Vertices and
   /// centroids alone miss where two surfaces part between them (on Fandisk's
-  /// alignment, 0.0053 of the diagonal where the distance is 0.0090).
+  /// alignment, 0.0053 of the diagonal where the distance is 0.0090); they
+  /// are the grid of 1 step (each triangle's corners), with repeats.
   /// \pre steps >= 1
   std::vector<Point3> fine_samples(int steps) const;
 
