@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
@@ -21,6 +23,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// x with 3 significant digits, for messages.
+std::string short_number(double x) {
+  std::ostringstream s;
+  s << std::setprecision(3) << x;
+  return s.str();
+}
 
 /// Vertices added by sheet splits after the removals: the ends of the edge
 /// each one split, by vertex id from `first`.
@@ -236,16 +245,19 @@ void set_points(Hex_map& h, const Hex_mesh& mesh) {
 
 /// Step 2 in the greedy order with the geometry step after each removal
 /// (align.h, step 2'): a removal is kept when step 3 leaves no hex inverted
-/// (its positions are then the next removal's start); otherwise the map is
-/// rolled back and the candidate skipped.  Returns the trace; `output` and
-/// `result` are the geometry of the last removal kept.
+/// and the scaled Jacobian minimum at or above removal_sj_floor (its
+/// positions are then the next removal's start); otherwise the map is
+/// rolled back and the candidate skipped (`rolled_back` counts them).
+/// Returns the trace; `output` and `result` are the geometry of the last
+/// removal kept.
 Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align_options& o, std::size_t max_removals,
                                    const Removal_progress& progress, Hex_mesh& output,
-                                   std::optional<Geometry_score>& result, double& geometry_seconds) {
+                                   std::optional<Geometry_score>& result, double& geometry_seconds,
+                                   std::size_t& rolled_back) {
   if (max_removals == 0) return remove_candidates(h, 0, o.alpha);  // counts only
   Removal_trace trace;
   std::set<Candidate_key> rejected;
-  std::size_t rolled_back = 0;
+  rolled_back = 0;
   for (bool first = true; trace.steps.size() < max_removals; first = false) {
     Hex_mesh before = export_hex_mesh(h);
     const Vertex_tags before_tags = vertex_tags(h);
@@ -263,8 +275,13 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     const auto t = Clock::now();
     const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
     geometry_seconds += since(t);
-    if (g.quality.inverted > 0) {
-      stage(o, name + " rolled back (" + std::to_string(g.quality.inverted) + " hexes left inverted); next candidate");
+    const bool inverted = g.quality.inverted > 0;
+    if (inverted || g.quality.min < o.removal_sj_floor) {
+      stage(o, name + " rolled back (" +
+                   (inverted ? std::to_string(g.quality.inverted) + " hexes left inverted"
+                             : "scaled Jacobian min " + short_number(g.quality.min) + " below the floor " +
+                                   short_number(o.removal_sj_floor)) +
+                   "); next candidate");
       build_hex_map(before, h);
       set_vertex_tags(h, before_tags);
       rejected.insert(std::move(step.candidate));
@@ -281,7 +298,9 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
   if (trace.steps.size() >= max_removals) trace.stopped = "reached the limit of " + std::to_string(max_removals) + " removals";
   if (rolled_back > 0)
     trace.stopped += "; " + std::to_string(rolled_back) + " removal" + (rolled_back > 1 ? "s" : "") +
-                     " rolled back (the geometry step left hexes inverted)";
+                     " rolled back (the geometry step left hexes inverted" +
+                     (o.removal_sj_floor > 0 ? " or the scaled Jacobian min below " + short_number(o.removal_sj_floor) : "") +
+                     ")";
   return trace;
 }
 
@@ -291,7 +310,7 @@ struct Alignment_run {
   Removal_trace trace;
   Hex_mesh output;
   std::optional<Geometry_score> result;  ///< of the geometry step, when it ran
-  std::size_t hexes_after_removals = 0, sheets_split = 0;
+  std::size_t hexes_after_removals = 0, sheets_split = 0, rolled_back = 0;
   double seconds_removals = 0, seconds_geometry = 0, seconds_refinement = 0;
 };
 
@@ -309,7 +328,8 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
     if (o.progress) o.progress({n, s.width, s.hexes_after, s.components_after, s.weight});
   };
   if (!search && ref && o.check_each_removal) {
-    run.trace = remove_with_geometry(h, *ref, o, max_removals, progress, run.output, run.result, run.seconds_geometry);
+    run.trace = remove_with_geometry(h, *ref, o, max_removals, progress, run.output, run.result, run.seconds_geometry,
+                                     run.rolled_back);
     run.seconds_removals = since(t1) - run.seconds_geometry;
     run.hexes_after_removals = h.number_of_hexes();
     if (!run.result) {
@@ -435,6 +455,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   }
   r.hexes_after_removals = run.hexes_after_removals;
   r.sheets_split = run.sheets_split;
+  r.rolled_back = run.rolled_back;
   output = std::move(run.output);
 
   stage(o, "checks");

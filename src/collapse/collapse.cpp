@@ -590,7 +590,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
         extract_base_complex(trial, after_s, after);
         if (!after.error.empty()) continue;
         Search_state child{export_hex_mesh(trial), vertex_tags(trial), state.trace, state.weight_sum + sheets[k].weight};
-        child.trace.steps.push_back({sheets[k].width, trial.number_of_hexes(), after.components, sheets[k].weight});
+        child.trace.steps.push_back({sheets[k].width, trial.number_of_hexes(), after.components, sheets[k].weight, {}});
         child.trace.components_after = after.components;
         children.push_back(std::move(child));
       }

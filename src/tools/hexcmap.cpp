@@ -274,6 +274,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
                      {"components_after", s.components_after}});
   j["steps"] = steps;
   j["stopped"] = r.stopped;
+  j["rolled_back"] = r.rolled_back;
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {
       {"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}, {"refinement", r.seconds_refinement}};
@@ -379,6 +380,10 @@ int main(int argc, char** argv) {
   align_cmd->add_flag("--geometry-once", geometry_once,
                       "greedy: restore the geometry once after all removals, and keep a removal it leaves hexes "
                       "inverted after (default: after every removal, rolling such a removal back)");
+  align_cmd->add_option("--removal-sj-floor", align_options.removal_sj_floor,
+                        "greedy: also roll back a removal after which the geometry step leaves the scaled Jacobian "
+                        "min below X (default 0: only a removal that leaves hexes inverted)")
+      ->check(CLI::Range(0.0, 1.0));
   align_cmd->add_option("--target-hexes", align_options.target_hexes,
                         "hex count the refinement aims at when it runs (default: the input's)");
   align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
@@ -433,6 +438,12 @@ int main(int argc, char** argv) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
     };
     if (*align_cmd) {
+      if (align_options.removal_sj_floor > 0 && (order == "search" || geometry_once || no_optimize)) {
+        std::cerr << "hexcmap: --removal-sj-floor applies to the greedy order with the geometry step after each "
+                     "removal; not with "
+                  << (order == "search" ? "--order search" : geometry_once ? "--geometry-once" : "--no-optimize") << "\n";
+        return 2;
+      }
       align_options.search = order == "search";
       align_options.optimize = !no_optimize;
       align_options.refine = !no_refine;

@@ -252,6 +252,34 @@ TEST_F(Cli, AlignGeometryOnceKeepsEveryRemoval) {
   EXPECT_EQ(a["inverted_after"], 0);
 }
 
+TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
+  // --removal-sj-floor above what any removal reaches: every removal is
+  // rolled back, the written mesh is the input, and the JSON counts them.
+  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
+  const Cli_run r = run("align --json --removal-sj-floor 0.99 " + path("pair.mesh") + " -o " + path("kept.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["candidates_removed"], 0);
+  EXPECT_GE(j["rolled_back"].get<int>(), 1);
+  EXPECT_EQ(j["components_after"], j["components_before"]);
+  EXPECT_NE(j["stopped"].get<std::string>().find("below 0.99"), std::string::npos) << j["stopped"];
+  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("pair.mesh"));
+  const hexcmap::Hex_mesh b = hexcmap::io::read_mesh(path("kept.mesh"));
+  EXPECT_EQ(a.hexes, b.hexes);
+  EXPECT_EQ(a.points, b.points);
+  // Without it the same run removes candidates and reports none rolled back.
+  const Cli_run d = run("align --json " + path("pair.mesh") + " -o " + path("aligned.mesh"));
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(nlohmann::json::parse(d.out)["rolled_back"], 0);
+  // The floor belongs to the greedy loop with the geometry after each removal.
+  for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
+    const Cli_run bad = run("align --removal-sj-floor 0.5 " + other + " " + path("pair.mesh") + " -o " + path("x.mesh"));
+    EXPECT_EQ(bad.status, 2) << other;
+    EXPECT_NE(bad.err.find("--removal-sj-floor"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
+  }
+}
+
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
   const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));

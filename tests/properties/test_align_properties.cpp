@@ -1,7 +1,8 @@
 // RapidCheck properties of the whole alignment job (align/align.h) on
 // generated meshes under random rigid motions and relabelings: the output
 // always passes its own checks, never has more components than the input,
-// and the offset pillow pair is aligned with the geometry targets met.
+// the offset pillow pair is aligned with the geometry targets met, and a
+// removal rolled back after the geometry step leaves the input untouched.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -70,6 +71,36 @@ RC_GTEST_PROP(AlignProperties, OffsetPillowPairIsAlignedWithGoodGeometry, ()) {
   RC_ASSERT(r.sj_after.inverted == 0u);
   RC_ASSERT(r.sj_after.min >= 0.25);
   RC_ASSERT(r.hausdorff_ratio <= 0.01);
+}
+
+RC_GTEST_PROP(AlignProperties, RemovalsBelowTheSjFloorAreRolledBack, ()) {
+  // Align_options::removal_sj_floor: a removal whose geometry step leaves
+  // the scaled Jacobian min below the floor is rolled back (the map rebuilt
+  // from its arrays).  Above every removal's result (0.99) nothing is kept;
+  // whenever nothing is kept the output is the input, array for array, and
+  // whatever is kept meets the floor.
+  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
+  Hex_mesh m = generate::offset_pillow_pair(1, h, k);  // w = 1: each case costs up to 4 geometry steps
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  Align_options o;
+  o.removal_sj_floor = *rc::gen::element(0.3, 0.5, 0.99);
+  Hex_mesh out;
+  const Align_report r = align(m, out, o);
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.components_confirmed);
+  RC_ASSERT(r.sj_after.inverted == 0u);
+  if (o.removal_sj_floor > 0.9) RC_ASSERT(r.candidates_removed == 0u);
+  RC_ASSERT(r.rolled_back > 0u || r.candidates_removed > 0u);
+  if (r.rolled_back > 0u) RC_ASSERT(r.stopped.find("rolled back") != std::string::npos);
+  if (r.candidates_removed == 0u) {
+    RC_ASSERT(r.components_after == r.components_before);
+    RC_ASSERT(out.hexes == m.hexes);
+    RC_ASSERT(out.points == m.points);
+  } else {
+    RC_ASSERT(r.sheets_split > 0u || r.sj_after.min >= o.removal_sj_floor);
+  }
 }
 
 TEST(Align, GeometryAfterEachRemovalKeepsTheRemovalsItUntangles) {

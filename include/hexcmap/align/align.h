@@ -11,9 +11,10 @@
 //     (search_removals), at most `max_removals` (the paper's p);
 //  2'. greedy with `check_each_removal` (the default): one removal at a
 //     time, step 3 after each, the next removal from its positions; a
-//     removal after which step 3 leaves hexes inverted is rolled back (the
-//     map rebuilt as it was) and its candidate skipped (remove_candidates'
-//     `skip`), and the loop goes on; Align_report::stopped counts them;
+//     removal after which step 3 leaves hexes inverted (or the scaled
+//     Jacobian minimum below removal_sj_floor) is rolled back (the map
+//     rebuilt as it was) and its candidate skipped (remove_candidates'
+//     `skip`), and the loop goes on; Align_report::rolled_back counts them;
 //  2b. refinement (collapse/refine.h), when the result of step 3 misses a
 //     geometry target: the most stretched hex sheets are split until the
 //     hex count is back near a target (default: the input's), as the
@@ -66,6 +67,10 @@ struct Align_options {
   /// Greedy order with `optimize`: step 3 after every removal (step 2'),
   /// and a removal it leaves hexes inverted after is rolled back.
   bool check_each_removal = true;
+  /// Step 2': a removal is also rolled back when step 3 leaves the scaled
+  /// Jacobian minimum below this floor (0: only when it leaves a hex
+  /// inverted, i.e. at or below 0).  Greedy with check_each_removal only.
+  double removal_sj_floor = 0;
   /// The geometry targets: step 3 tries a second untangling (with the
   /// coverage term) when the first leaves inverted hexes or misses
   /// `hausdorff_target`; step 2b is tried when the result misses one of
@@ -96,6 +101,7 @@ struct Align_report {
   std::size_t feature_corners = 0, feature_curve_vertices = 0;
   std::vector<Align_step> steps;
   std::string stopped;  ///< why the removal loop ended
+  std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
 
