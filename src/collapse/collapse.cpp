@@ -421,7 +421,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // rule does not (a pillow's slanted columns): then the removal is done
   // again with midpoints, from the map as it was, and the result with fewer
   // inverted hexes kept (the height field on a tie).
-  bool on_middle = reason.empty(), rebuilt = false;
+  bool on_height_field = reason.empty(), rebuilt = false;
   if (reason.empty() && width > 1) {
     Hex_mesh middle_arrays = export_hex_mesh(h);
     const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
@@ -450,7 +450,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
                                        : "a chain edge was not found after the rebuild";
       if (why.empty()) why = check_after(h, again, removed_midpoint);
       if (why.empty() && summarize_quality(export_hex_mesh(h)).inverted < inverted_middle) {
-        on_middle = false;
+        on_height_field = false;
       } else {
         rebuild(h, middle_arrays, middle_tags);
       }
@@ -458,7 +458,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   }
   Collapse_report r = finish(h, snap, std::move(reason), vertices);
   r.rebuilt = r.rebuilt || rebuilt;
-  r.middle_layer = on_middle;
+  r.height_field = on_height_field;
   return r;
 }
 

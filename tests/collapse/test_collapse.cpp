@@ -184,7 +184,7 @@ TEST(Collapse, BaseComplexSheetMergesOntoARampBetweenItsHeldCurves) {
   const double lo = std::min(layer[0][axis], layer[4][axis]), hi = std::max(layer[0][axis], layer[4][axis]);
   const Collapse_report r = collapse_base_complex_sheet(c.h, c.bc, *slab);
   ASSERT_TRUE(r.done) << r.reason;
-  EXPECT_TRUE(r.middle_layer);
+  EXPECT_TRUE(r.height_field);
   const Hex_mesh after = export_hex_mesh(c.h);
   std::size_t ramp = 0;
   for (const auto& p : after.points) {
@@ -223,7 +223,7 @@ TEST(Collapse, MiddleLayerFallsBackToMidpointsWhereItInvertsHexes) {
     if (!r.done) continue;
     EXPECT_EQ(summarize_quality(export_hex_mesh(c.h)).inverted, 0u) << "slab " << k;
     EXPECT_VALID_HEX_MAP(c.h);
-    fell_back = fell_back || !r.middle_layer;
+    fell_back = fell_back || !r.height_field;
   }
   EXPECT_TRUE(fell_back);
 }

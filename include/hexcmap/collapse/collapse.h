@@ -40,7 +40,7 @@ struct Collapse_report {
   /// collapse_base_complex_sheet, done: merged onto the height field (the
   /// middle layer away from held curves; else at midpoints, which left
   /// fewer hexes inverted).
-  bool middle_layer = false;
+  bool height_field = false;
   std::size_t hexes_before = 0, hexes_after = 0;
   std::size_t vertices_before = 0, vertices_after = 0;
 };
@@ -82,7 +82,7 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 /// leaves hexes inverted (scaled Jacobian <= 0),
 /// the removal is done again from the map as it was with equal ranks
 /// meeting at midpoints (one hex sheet after the other), and that result
-/// is kept if it has fewer inverted hexes (`middle_layer` says which; the
+/// is kept if it has fewer inverted hexes (`height_field` says which; the
 /// map was then rebuilt).
 /// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
