@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <list>
+#include <thread>
+#include <utility>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -121,13 +123,62 @@ std::vector<Point3> Boundary_surface::fine_samples(int steps) const {
   return out;
 }
 
+double Boundary_surface::distance(const Point3& p, Point3& hint) const {
+  const K::Point_3 q = point(p), c = tree_->tree.closest_point(q, point(hint));
+  hint = {c.x(), c.y(), c.z()};
+  return std::sqrt(CGAL::squared_distance(q, c));
+}
+
+namespace {
+
+/// The farthest of `samples` from `surface`: distance and index (the first
+/// of equals), over [begin, end).  Each query starts from the previous
+/// one's closest point (consecutive samples lie on one triangle's grid), so
+/// the AABB traversal prunes early and skips the KD-tree's hint search.
+std::pair<double, std::size_t> farthest(const std::vector<Point3>& samples, const Boundary_surface& surface,
+                                        std::size_t begin, std::size_t end) {
+  std::pair<double, std::size_t> best{0.0, begin};
+  if (begin >= end) return best;
+  Point3 hint = surface.closest_point(samples[begin]);
+  for (std::size_t i = begin; i < end; ++i) {
+    const double d = surface.distance(samples[i], hint);
+    if (d > best.first) best = {d, i};
+  }
+  return best;
+}
+
+/// farthest() over all of `samples`, split in contiguous chunks over the
+/// machine's cores (at most 8); the result is the serial one: chunks are
+/// combined in order, a later chunk winning only when strictly farther.
+std::pair<double, std::size_t> farthest(const std::vector<Point3>& samples, const Boundary_surface& surface) {
+  const std::size_t cores = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+  const std::size_t chunks = samples.size() < 4096 ? 1 : cores;
+  std::vector<std::pair<double, std::size_t>> part(chunks);
+  // The first query builds the AABB tree (lazily, in CGAL): here, before
+  // the workers, whose queries are then read-only.
+  if (!samples.empty()) surface.distance(samples.front());
+  const auto run = [&](std::size_t c) {
+    part[c] = farthest(samples, surface, samples.size() * c / chunks, samples.size() * (c + 1) / chunks);
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t c = 1; c < chunks; ++c) workers.emplace_back(run, c);
+  run(0);
+  for (auto& w : workers) w.join();
+  std::pair<double, std::size_t> best = part[0];
+  for (std::size_t c = 1; c < chunks; ++c)
+    if (part[c].first > best.first) best = part[c];
+  return best;
+}
+
+}  // namespace
+
 Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b, int steps) {
   Hausdorff_halves h;
-  for (const Point3& p : a.fine_samples(steps)) h.a_to_b = std::max(h.a_to_b, b.distance(p));
-  for (const Point3& p : b.fine_samples(steps)) {
-    const double d = a.distance(p);
-    if (d > h.b_to_a) h.b_to_a = d, h.farthest_of_b = p;
-  }
+  h.a_to_b = farthest(a.fine_samples(steps), b).first;
+  const std::vector<Point3> of_b = b.fine_samples(steps);
+  const auto [d, i] = farthest(of_b, a);
+  h.b_to_a = d;
+  if (d > 0) h.farthest_of_b = of_b[i];
   return h;
 }
 

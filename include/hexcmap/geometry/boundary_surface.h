@@ -30,6 +30,12 @@ class Boundary_surface {
   /// The same, and the unit normal of the triangle it lies on.
   Point3 closest_point(const Point3& p, Point3& normal) const;
   double distance(const Point3& p) const;
+  /// The same, the search starting from `hint` (a point of the surface
+  /// near p's closest point: faster, same result), which becomes p's
+  /// closest point.  Queries are safe from several threads at once (the
+  /// tree is built, once, by the first; hausdorff_halves makes that one
+  /// before it starts its threads).
+  double distance(const Point3& p, Point3& hint) const;
   /// Where the closest point lies: on boundary quad `quad` (vertex ids of
   /// the mesh the surface was made from) with bilinear-free weights
   /// `weights` of its 4 vertices (barycentric in the quad's centroid fan;
