@@ -71,5 +71,31 @@ TEST(BoundarySurface, HausdorffSamplesBetweenVerticesAndCentroids) {
   EXPECT_EQ(sb.fine_samples(2).size(), boundary_quads(b).size() * 4 * 6);
 }
 
+TEST(BoundarySurface, HausdorffHalvesAreTheSerialMeasure) {
+  // hausdorff_halves chains each query from the previous closest point and
+  // splits the samples over threads; it must give exactly what one plain
+  // query per sample, in order, gives: both maxima and the first farthest
+  // sample of b.  6 x 5 x 4 grids: 148 quads, 26 640 samples at 8 steps,
+  // more than one chunk.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> push(-0.3, 0.3);
+  Hex_mesh a = generate::grid(6, 5, 4), b = generate::grid(6, 5, 4);
+  for (auto& p : b.points)
+    for (auto& x : p) x += push(rng);
+  const Boundary_surface sa(a), sb(b);
+  for (const int steps : {1, 4, 8}) {
+    double a_to_b = 0, b_to_a = 0;
+    Point3 farthest{};
+    for (const Point3& p : sa.fine_samples(steps)) a_to_b = std::max(a_to_b, sb.distance(p));
+    for (const Point3& p : sb.fine_samples(steps))
+      if (const double d = sa.distance(p); d > b_to_a) b_to_a = d, farthest = p;
+    const Hausdorff_halves h = hausdorff_halves(sa, sb, steps);
+    EXPECT_EQ(h.a_to_b, a_to_b) << steps;
+    EXPECT_EQ(h.b_to_a, b_to_a) << steps;
+    EXPECT_EQ(h.farthest_of_b, farthest) << steps;
+    EXPECT_GT(h.max(), 0.05) << steps;
+  }
+}
+
 }  // namespace
 }  // namespace hexcmap
