@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <string>
+
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/generate/generators.h"
 #include "test_support.h"
@@ -101,6 +104,55 @@ TEST(Validity, V4_QuadPillowIsNoHexahedron) {
   const Validity_report r = check_validity(map);
   EXPECT_EQ(r.failed, Validity_clause::hexahedral_volumes) << r.to_string();
   EXPECT_EQ(r.element, "hex 0");
+}
+
+TEST(Validity, V5_QuadsSewnAtTheirOneCommonVertexMakeNoManifold) {
+  // A 2 x 1 x 1 grid, hex A in x <= 1 and hex B in x >= 1.  A's bottom quad
+  // (z = 0) and B's front quad (y = 0) have one vertex in common, (1, 0, 0);
+  // 3-sewn to each other with that vertex onto itself, every dart clause
+  // still holds, but that vertex's link becomes an annulus (Euler
+  // characteristic 0) where a boundary vertex needs a disk.  (Sewn along a
+  // common edge instead, the two quads give a valid map: the edge becomes
+  // an interior edge of valence 2.)
+  Built b(generate::grid(2, 1, 1));
+  Lcc& m = b.map.lcc;
+  const auto is = [&](Dart d, const std::array<double, 3>& p) {
+    const Map_point& q = m.point(d);
+    return q.x() == p[0] && q.y() == p[1] && q.z() == p[2];
+  };
+  // The 3-free dart from `from` to `to` whose quad has `axis` coordinate 0
+  // and x within [x0, x0 + 1].
+  const auto free_dart = [&](int axis, double x0, const std::array<double, 3>& from, const std::array<double, 3>& to) {
+    for (auto it = m.darts().begin(); it != m.darts().end(); ++it) {
+      if (!m.is_free(it, 3) || !is(it, from) || !is(m.beta(it, 1), to)) continue;
+      bool in_quad = true;
+      Dart d = it;
+      do {
+        const Map_point& q = m.point(d);
+        in_quad = in_quad && q[axis] == 0 && q.x() >= x0 && q.x() <= x0 + 1;
+        d = m.beta(d, 1);
+      } while (d != Dart(it));
+      if (in_quad) return Dart(it);
+    }
+    return Dart(nullptr);
+  };
+  const Dart bottom_of_a = free_dart(2, 0, {0, 0, 0}, {1, 0, 0}), front_of_b = free_dart(1, 1, {1, 0, 0}, {1, 0, 1});
+  ASSERT_NE(bottom_of_a, nullptr);
+  ASSERT_NE(front_of_b, nullptr);
+  ASSERT_TRUE(m.is_sewable<3>(bottom_of_a, front_of_b));
+  EXPECT_VALID_HEX_MAP(b.map);
+  m.sew<3>(bottom_of_a, front_of_b);  // merges the vertex attributes the quads now share
+  b.map.vertices.clear();
+  for (auto v = m.vertex_attributes().begin(); v != m.vertex_attributes().end(); ++v) {
+    m.info_of_attribute<0>(v).id = static_cast<std::uint32_t>(b.map.vertices.size());
+    b.map.vertices.push_back(v);
+  }
+  ASSERT_EQ(b.map.vertices.size(), 9u);  // 12 less the 3 merged pairs
+  const Validity_report r = check_validity(b.map);
+  ASSERT_EQ(r.failed, Validity_clause::closed_manifold_boundary) << r.to_string();
+  EXPECT_NE(r.detail.find("Euler characteristic 0, a disk has 1"), std::string::npos) << r.detail;
+  const Map_point& p = m.point_of_vertex_attribute(b.map.vertices[std::stoul(r.element.substr(7))]);
+  EXPECT_EQ(p, Map_point(1, 0, 0)) << r.element;
 }
 
 TEST(Validity, V6_HexIdDisagreesWithOrbit) {
