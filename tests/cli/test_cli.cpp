@@ -33,6 +33,14 @@ class Cli : public ::testing::Test {
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
+  /// The meshes in files `a` and `b` (names in the test's folder) have the
+  /// same arrays: points and hexes, in order.
+  void expect_same_arrays(const std::string& a, const std::string& b) const {
+    const hexcmap::Hex_mesh x = hexcmap::io::read_mesh(path(a)), y = hexcmap::io::read_mesh(path(b));
+    EXPECT_EQ(x.points, y.points) << a << " vs " << b;
+    EXPECT_EQ(x.hexes, y.hexes) << a << " vs " << b;
+  }
+
   Cli_run run(const std::string& args) const {
     const std::string err = path("stderr.txt");
     const std::string cmd = std::string(HEXCMAP_EXE) + " " + args + " 2>" + err;
@@ -94,10 +102,7 @@ TEST_F(Cli, ConvertRoundTripKeepsArrays) {
   ASSERT_EQ(run("generate column 3 1 2 -o " + path("a.mesh")).status, 0);
   ASSERT_EQ(run("convert " + path("a.mesh") + " " + path("b.vtk")).status, 0);
   ASSERT_EQ(run("convert " + path("b.vtk") + " " + path("c.mesh")).status, 0);
-  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("a.mesh"));
-  const hexcmap::Hex_mesh c = hexcmap::io::read_mesh(path("c.mesh"));
-  EXPECT_EQ(a.points, c.points);
-  EXPECT_EQ(a.hexes, c.hexes);
+  expect_same_arrays("a.mesh", "c.mesh");
 }
 
 TEST_F(Cli, MissingFileIsAnInputError) {
@@ -263,10 +268,7 @@ TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
   EXPECT_GE(j["rolled_back"].get<int>(), 1);
   EXPECT_EQ(j["components_after"], j["components_before"]);
   EXPECT_NE(j["stopped"].get<std::string>().find("below 0.99"), std::string::npos) << j["stopped"];
-  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("pair.mesh"));
-  const hexcmap::Hex_mesh b = hexcmap::io::read_mesh(path("kept.mesh"));
-  EXPECT_EQ(a.hexes, b.hexes);
-  EXPECT_EQ(a.points, b.points);
+  expect_same_arrays("pair.mesh", "kept.mesh");
   // Without it the same run removes candidates and reports none rolled back.
   const Cli_run d = run("align --json " + path("pair.mesh") + " -o " + path("aligned.mesh"));
   ASSERT_EQ(d.status, 0) << d.err;
@@ -284,10 +286,7 @@ TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
   const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));
   ASSERT_EQ(zero.status, 0) << zero.err;
-  const hexcmap::Hex_mesh a = hexcmap::io::read_mesh(path("pair.mesh"));
-  const hexcmap::Hex_mesh b = hexcmap::io::read_mesh(path("same.mesh"));
-  EXPECT_EQ(a.hexes, b.hexes);
-  EXPECT_EQ(a.points, b.points);
+  expect_same_arrays("pair.mesh", "same.mesh");
   EXPECT_EQ(nlohmann::json::parse(zero.out)["candidates_removed"], 0);
   std::size_t last = 1u << 30;
   for (int p = 0; p <= 3; ++p) {
