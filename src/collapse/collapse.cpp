@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -256,28 +257,25 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
 
 namespace {
 
-/// lambda of place_merged_surface: how fast the surface returns to the
-/// middle layer away from the held curves (about 1 / sqrt(lambda) columns).
-constexpr double merged_surface_stiffness = 0.05;
+/// The columns of a base-complex sheet of width T: the chains of T
+/// parallel edges through its layers L_0 .. L_T, by vertex id, from L_0;
+/// the hexes of each of its T hex sheets (layer i between L_i and
+/// L_{i+1}); and which columns are neighbours (a hex edge of layer 0
+/// joins their L_0 vertices).
+struct Sheet_columns {
+  std::vector<std::vector<std::uint32_t>> columns;
+  std::vector<std::vector<std::uint32_t>> layer_hexes;
+  std::unordered_map<std::uint32_t, std::size_t> column_of;  ///< L_0 vertex -> column
+  std::vector<std::vector<std::size_t>> neighbours;
+};
 
-/// The merged surface of a base-complex sheet of width T as a height field
-/// over its columns (the chains of T parallel edges from L_0 to L_T): a
-/// column whose highest placement_rank is held by some of its vertices only
-/// is fixed at that vertex (the one nearest the middle), the others take
-/// heights h in [0, T] that minimise sum over neighbouring columns of
-/// (h_a - h_b)^2 + lambda sum (h - T/2)^2, so that the surface ramps between
-/// curves held on opposite sides instead of stepping, and goes to the
-/// middle layer away from them.  Every vertex of a column is moved to the
-/// point at height h along it and takes the origin of the column's vertex
-/// nearest h; the collapse then merges equal points.  Returns false (and
-/// changes nothing) when the columns cannot be followed (the tie rules
-/// alone then place the merged vertices).
-bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward,
-                          double lambda) {
+/// False when the columns cannot be followed from L_0 to L_T.
+bool sheet_columns(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward, Sheet_columns& sc) {
   Lcc& m = h.lcc;
   const std::size_t width = chain.size();
   std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> next(width);
-  std::vector<std::uint32_t> starts, hexes;
+  std::vector<std::uint32_t> starts;
+  sc.layer_hexes.assign(width, {});
   for (std::size_t i = 0; i < width; ++i) {
     const Sheet sheet = sheet_of(h, chain[i]);
     for (const Dart e : sheet.edges) {
@@ -286,10 +284,8 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
       next[i][a] = b;
       if (i == 0) starts.push_back(a);
     }
-    if (i == 0) hexes = sheet.hexes;
+    sc.layer_hexes[i] = sheet.hexes;
   }
-  std::vector<std::vector<std::uint32_t>> columns;
-  std::unordered_map<std::uint32_t, std::size_t> column_of;
   for (const std::uint32_t a : starts) {
     std::vector<std::uint32_t> column{a};
     for (std::size_t i = 0; i < width; ++i) {
@@ -297,27 +293,42 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
       if (it == next[i].end()) return false;
       column.push_back(it->second);
     }
-    column_of.emplace(a, columns.size());
-    columns.push_back(std::move(column));
+    sc.column_of.emplace(a, sc.columns.size());
+    sc.columns.push_back(std::move(column));
   }
-  std::vector<std::vector<std::size_t>> neighbours(columns.size());
-  for (const std::uint32_t hex : hexes) {
+  sc.neighbours.assign(sc.columns.size(), {});
+  for (const std::uint32_t hex : sc.layer_hexes[0]) {
     const auto corners = hex_corners(m, h.hex_darts[hex]);
     for (const auto& e : hex_edges) {
-      const auto a = column_of.find(corners[e[0]]), b = column_of.find(corners[e[1]]);
-      if (a == column_of.end() || b == column_of.end()) continue;
-      neighbours[a->second].push_back(b->second);
-      neighbours[b->second].push_back(a->second);
+      const auto a = sc.column_of.find(corners[e[0]]), b = sc.column_of.find(corners[e[1]]);
+      if (a == sc.column_of.end() || b == sc.column_of.end()) continue;
+      sc.neighbours[a->second].push_back(b->second);
+      sc.neighbours[b->second].push_back(a->second);
     }
   }
-  const double T = static_cast<double>(width), middle = T / 2;
-  std::vector<double> height(columns.size(), middle);
-  std::vector<char> fixed(columns.size(), 0);
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    std::sort(neighbours[c].begin(), neighbours[c].end());
-    neighbours[c].erase(std::unique(neighbours[c].begin(), neighbours[c].end()), neighbours[c].end());
+  for (auto& n : sc.neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  return true;
+}
+
+/// The heights h in [0, T] of the merged surface over the columns: a
+/// column whose highest placement_rank is held by some of its vertices only
+/// is fixed at that vertex (the one nearest the middle), the others take
+/// the heights that minimise sum over neighbouring columns of
+/// (h_a - h_b)^2 + lambda sum (h_c - goal_c)^2, so that the surface ramps
+/// between curves held on opposite sides instead of stepping, and goes to
+/// the goal heights away from them (about 1 / sqrt(lambda) columns).
+std::vector<double> merged_heights(Hex_map& h, const Sheet_columns& sc, const std::vector<double>& goal, double lambda) {
+  Lcc& m = h.lcc;
+  const std::size_t n = sc.columns.size();
+  const double middle = static_cast<double>(sc.layer_hexes.size()) / 2;
+  std::vector<double> height = goal;
+  std::vector<char> fixed(n, 0);
+  for (std::size_t c = 0; c < n; ++c) {
     std::vector<int> rank;
-    for (const std::uint32_t v : columns[c]) rank.push_back(placement_rank(m.info_of_attribute<0>(h.vertices[v]).flags));
+    for (const std::uint32_t v : sc.columns[c]) rank.push_back(placement_rank(m.info_of_attribute<0>(h.vertices[v]).flags));
     const int top = *std::max_element(rank.begin(), rank.end());
     if (std::count(rank.begin(), rank.end(), top) == static_cast<long>(rank.size())) continue;
     double best = -1;
@@ -328,25 +339,56 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
   }
   for (int sweep = 0; sweep < 4000; ++sweep) {
     double change = 0;
-    for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t c = 0; c < n; ++c) {
       if (fixed[c]) continue;
-      double sum = lambda * middle;
-      for (const std::size_t n : neighbours[c]) sum += height[n];
-      const double hc = sum / (static_cast<double>(neighbours[c].size()) + lambda);
+      double sum = lambda * goal[c];
+      for (const std::size_t k : sc.neighbours[c]) sum += height[k];
+      const double hc = sum / (static_cast<double>(sc.neighbours[c].size()) + lambda);
       change = std::max(change, std::abs(hc - height[c]));
       height[c] = hc;
     }
     if (change < 1e-4) break;
   }
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const std::vector<std::uint32_t>& column = columns[c];
-    const double hc = std::clamp(height[c], 0.0, T);
+  const double width = static_cast<double>(sc.layer_hexes.size());
+  for (double& x : height) x = std::clamp(x, 0.0, width);
+  return height;
+}
+
+/// The point at parameter t in [0, n] along a polyline of n edges (vertex
+/// ids), linear on each edge.
+Map_point point_along(const Hex_map& h, const std::vector<std::uint32_t>& line, double t) {
+  const std::size_t n = line.size() - 1;
+  t = std::clamp(t, 0.0, static_cast<double>(n));
+  const std::size_t low = std::min(static_cast<std::size_t>(t), n - 1);
+  const double u = t - static_cast<double>(low);
+  const auto& pa = h.lcc.point_of_vertex_attribute(h.vertices[line[low]]);
+  const auto& pb = h.lcc.point_of_vertex_attribute(h.vertices[line[low + 1]]);
+  return Map_point(pa.x() + u * (pb.x() - pa.x()), pa.y() + u * (pb.y() - pa.y()), pa.z() + u * (pb.z() - pa.z()));
+}
+
+/// lambda of the merged heights: how fast the surface returns to its goal
+/// away from the held curves (about 1 / sqrt(lambda) columns).
+constexpr double merged_surface_stiffness = 0.05;
+
+/// The height-field placement: the merged surface at merged_heights with
+/// the middle layer T/2 as goal.  Every vertex of a column is moved to the
+/// point at height h along it and takes the origin of the column's vertex
+/// nearest h; the collapse then merges equal points.  Returns false (and
+/// changes nothing) when the columns cannot be followed (the tie rules
+/// alone then place the merged vertices).
+bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward) {
+  Lcc& m = h.lcc;
+  Sheet_columns sc;
+  if (!sheet_columns(h, chain, forward, sc)) return false;
+  const std::size_t width = chain.size();
+  const std::vector<double> height =
+      merged_heights(h, sc, std::vector<double>(sc.columns.size(), static_cast<double>(width) / 2), merged_surface_stiffness);
+  for (std::size_t c = 0; c < sc.columns.size(); ++c) {
+    const std::vector<std::uint32_t>& column = sc.columns[c];
+    const double hc = height[c];
     const std::size_t low = std::min(static_cast<std::size_t>(hc), width - 1);
-    const double t = hc - static_cast<double>(low);
-    const auto& pa = m.point_of_vertex_attribute(h.vertices[column[low]]);
-    const auto& pb = m.point_of_vertex_attribute(h.vertices[column[low + 1]]);
-    const Map_point x(pa.x() + t * (pb.x() - pa.x()), pa.y() + t * (pb.y() - pa.y()), pa.z() + t * (pb.z() - pa.z()));
-    const std::uint32_t origin = m.info_of_attribute<0>(h.vertices[column[t < 0.5 ? low : low + 1]]).origin;
+    const Map_point x = point_along(h, column, hc);
+    const std::uint32_t origin = m.info_of_attribute<0>(h.vertices[column[hc - static_cast<double>(low) < 0.5 ? low : low + 1]]).origin;
     for (const std::uint32_t v : column) {
       m.point_of_vertex_attribute(h.vertices[v]) = x;
       m.info_of_attribute<0>(h.vertices[v]).origin = origin;
@@ -355,10 +397,158 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
   return true;
 }
 
+/// Per vertex of a layer of the sheet (L_0 or L_T), its lines of edges away
+/// from the sheet through the block beside it, to the block's far face:
+/// [v, next, ..., far].  A vertex on a singular curve may have several
+/// (one per block around it).  False when a line cannot be followed.
+bool lines_beyond(const Hex_mesh& arrays, const Base_complex& bc, const std::vector<std::uint32_t>& sheet_hexes,
+                  const std::unordered_set<std::uint32_t>& layer,
+                  std::unordered_map<std::uint32_t, std::vector<std::vector<std::uint32_t>>>& lines) {
+  // Quads by sorted corner ids -> (hex, face).
+  struct Key_hash {
+    std::size_t operator()(const std::array<std::uint32_t, 4>& k) const {
+      std::size_t x = 0;
+      for (const auto v : k) x = x * 1000003u ^ v;
+      return x;
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 4>, std::vector<std::pair<std::uint32_t, int>>, Key_hash> quads;
+  const auto key_of = [&](std::uint32_t hex, int f) {
+    std::array<std::uint32_t, 4> k;
+    for (int i = 0; i < 4; ++i) k[i] = arrays.hexes[hex][hex_faces_outward[f][i]];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (std::uint32_t x = 0; x < arrays.hexes.size(); ++x)
+    for (int f = 0; f < 6; ++f) quads[key_of(x, f)].push_back({x, f});
+  // The corner of `hex` joined by a hex edge to corner c of face f, on the
+  // opposite face.
+  const auto across = [&](std::uint32_t hex, int f, int c) {
+    const auto& face = hex_faces_outward[f];
+    for (const auto& e : hex_edges) {
+      const int o = e[0] == c ? e[1] : e[1] == c ? e[0] : -1;
+      if (o >= 0 && std::find(face.begin(), face.end(), o) == face.end()) return arrays.hexes[hex][o];
+    }
+    return arrays.hexes[hex][c];
+  };
+  for (const std::uint32_t x : sheet_hexes) {
+    int face = -1;
+    for (int f = 0; f < 6 && face < 0; ++f) {
+      bool all = true;
+      for (int i = 0; i < 4; ++i) all = all && layer.count(arrays.hexes[x][hex_faces_outward[f][i]]);
+      if (all) face = f;
+    }
+    if (face < 0) return false;
+    // The stack of hexes across `face`, within the block of the first.
+    std::array<std::uint32_t, 4> front;
+    std::array<std::vector<std::uint32_t>, 4> line;
+    for (int i = 0; i < 4; ++i) line[i] = {front[i] = arrays.hexes[x][hex_faces_outward[face][i]]};
+    std::uint32_t cur = x, block = std::numeric_limits<std::uint32_t>::max();
+    for (int in_face = face;;) {
+      std::uint32_t y = std::numeric_limits<std::uint32_t>::max();
+      int fy = -1;
+      for (const auto& [hex, f] : quads.at(key_of(cur, in_face)))
+        if (hex != cur) y = hex, fy = f;
+      if (fy < 0) break;  // the boundary
+      if (block == std::numeric_limits<std::uint32_t>::max()) block = bc.hex_block[y];
+      else if (bc.hex_block[y] != block) break;  // the block's far face
+      for (int i = 0; i < 4; ++i) {
+        int c = -1;
+        for (const int j : hex_faces_outward[fy])
+          if (arrays.hexes[y][j] == front[i]) c = j;
+        if (c < 0) return false;
+        line[i].push_back(front[i] = across(y, fy, c));
+      }
+      cur = y;
+      in_face = fy ^ 1;  // hex_faces_outward lists opposite faces in pairs
+      if (line[0].size() > arrays.hexes.size()) return false;
+    }
+    for (int i = 0; i < 4; ++i) {
+      auto& at = lines[line[i].front()];
+      if (std::find(at.begin(), at.end(), line[i]) == at.end()) at.push_back(std::move(line[i]));
+    }
+  }
+  return true;
+}
+
+/// The stretched placement: the merged surface at merged_heights whose
+/// goal splits the width T in proportion to the thicknesses a_l, a_r of
+/// the blocks beside the column (T a_l / (a_l + a_r): both sides stretch
+/// alike), and the blocks beside the sheet re-sampled so that they fill
+/// the removed layers: on each line of edges from L_0 through the block
+/// on that side to its far face (a_l edges), vertex k (0 at L_0) moves to
+/// parameter (a_l - k) / a_l (a_l + h) from the far face along the
+/// polyline far .. L_0 .. L_T, and likewise on the other side; the far
+/// faces stay; a vertex that several lines move goes to the mean of their
+/// points.  Origins are kept.  Returns false (and changes nothing) when
+/// the columns or lines cannot be followed.
+bool place_stretched(Hex_map& h, const Base_complex& bc, const std::vector<Dart>& chain,
+                     const std::vector<char>& forward) {
+  Lcc& m = h.lcc;
+  Sheet_columns sc;
+  if (!sheet_columns(h, chain, forward, sc)) return false;
+  const std::size_t width = chain.size();
+  const double T = static_cast<double>(width);
+  const Hex_mesh arrays = export_hex_mesh(h);
+  std::unordered_set<std::uint32_t> first_layer, last_layer;
+  for (const auto& c : sc.columns) first_layer.insert(c.front()), last_layer.insert(c.back());
+  std::unordered_map<std::uint32_t, std::vector<std::vector<std::uint32_t>>> left, right;
+  if (!lines_beyond(arrays, bc, sc.layer_hexes.front(), first_layer, left) ||
+      !lines_beyond(arrays, bc, sc.layer_hexes.back(), last_layer, right))
+    return false;
+  const auto mean_edges = [](const std::vector<std::vector<std::uint32_t>>& lines) {
+    double sum = 0;
+    for (const auto& l : lines) sum += static_cast<double>(l.size() - 1);
+    return sum / static_cast<double>(lines.size());
+  };
+  std::vector<double> goal(sc.columns.size());
+  for (std::size_t c = 0; c < sc.columns.size(); ++c) {
+    const auto l = left.find(sc.columns[c].front()), r = right.find(sc.columns[c].back());
+    if (l == left.end() || r == right.end()) return false;
+    const double al = mean_edges(l->second), ar = mean_edges(r->second);
+    if (al + ar <= 0) return false;
+    goal[c] = T * al / (al + ar);
+  }
+  const std::vector<double> height = merged_heights(h, sc, goal, merged_surface_stiffness);
+  // Per moved vertex the sum of its targets and their count: a vertex two
+  // lines reach (where the blocks beside differ in thickness, e.g. next
+  // to a pillow) goes to their mean.
+  std::unordered_map<std::uint32_t, std::pair<std::array<double, 3>, int>> target;
+  const auto assign = [&](std::uint32_t v, const Map_point& p) {
+    auto& [sum, count] = target[v];
+    sum[0] += p.x(), sum[1] += p.y(), sum[2] += p.z();
+    ++count;
+  };
+  for (std::size_t c = 0; c < sc.columns.size(); ++c) {
+    const std::vector<std::uint32_t>& column = sc.columns[c];
+    const double hc = height[c];
+    const Map_point merged = point_along(h, column, hc);
+    for (const std::uint32_t v : column) assign(v, merged);
+    for (const auto& l : left.at(column.front())) {  // L_0 .. far
+      std::vector<std::uint32_t> poly(l.rbegin(), l.rend());  // far .. L_0 .. L_T
+      poly.insert(poly.end(), column.begin() + 1, column.end());
+      const double a = static_cast<double>(l.size() - 1);
+      for (std::size_t k = 1; k < l.size(); ++k) assign(l[k], point_along(h, poly, (a - static_cast<double>(k)) / a * (a + hc)));
+    }
+    for (const auto& r : right.at(column.back())) {  // L_T .. far
+      std::vector<std::uint32_t> poly(column);  // L_0 .. L_T .. far
+      poly.insert(poly.end(), r.begin() + 1, r.end());
+      const double a = static_cast<double>(r.size() - 1);
+      for (std::size_t k = 1; k < r.size(); ++k)
+        assign(r[k], point_along(h, poly, hc + static_cast<double>(k) / a * (T - hc + a)));
+    }
+  }
+  for (const auto& [v, t] : target) {
+    const double n = t.second;
+    m.point_of_vertex_attribute(h.vertices[v]) = Map_point(t.first[0] / n, t.first[1] / n, t.first[2] / n);
+  }
+  return true;
+}
+
 }  // namespace
 
-Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
-                                            const Base_complex_sheet& bsheet) {
+Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet,
+                                            Merge_placement placement) {
   const std::size_t vertices = h.number_of_vertices();
   const std::vector<Dart> chain = edge_chain(bc, h, bsheet.sheet.edges.front());
   Snapshot snap = take_snapshot(h);  // also flags the boundary and singular vertices
@@ -385,6 +575,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // The T hex sheets, each collapsed with its tie rule; `untouched` when
   // the first was refused before any change.
   bool untouched = false;
+  bool stretched = false;  // placed by place_stretched
   // `ramp`: the merged surface is first placed as a height field (ramps
   // between curves held on opposite sides), once the first hex sheet may
   // be collapsed; the tie rules then only choose which vertex survives at
@@ -397,7 +588,10 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
       // The chain's other edges lie in other hex sheets: their darts survive.
       const Sheet sheet = sheet_of(h, darts[i]);
       why = collapse_refusal(h, sheet);
-      if (why.empty() && i == 0 && ramp) place_merged_surface(h, darts, forward, merged_surface_stiffness);
+      if (why.empty() && i == 0 && ramp) {
+        stretched = placement == Merge_placement::stretched && place_stretched(h, bc, darts, forward);
+        if (!stretched) place_merged_surface(h, darts, forward);
+      }
       if (why.empty()) why = contract_sheet(h, sheet, ties[i]);
       if (!why.empty()) {
         why = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(darts.size()) + ": " + why;
@@ -421,8 +615,8 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   // rule does not (a pillow's slanted columns): then the removal is done
   // again with midpoints, from the map as it was, and the result with fewer
   // inverted hexes kept (the height field on a tie).
-  bool on_height_field = reason.empty(), rebuilt = false;
-  if (reason.empty() && width > 1) {
+  bool on_height_field = reason.empty() && !stretched, rebuilt = false;
+  if (reason.empty() && width > 1 && !stretched) {
     Hex_mesh middle_arrays = export_hex_mesh(h);
     const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
     if (inverted_middle > 0) {
@@ -459,11 +653,13 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
   Collapse_report r = finish(h, snap, std::move(reason), vertices);
   r.rebuilt = r.rebuilt || rebuilt;
   r.height_field = on_height_field;
+  r.stretched = r.done && stretched;
   return r;
 }
 
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,
-                                const Removal_progress& progress, const std::set<Candidate_key>& skip) {
+                                const Removal_progress& progress, const std::set<Candidate_key>& skip,
+                                Merge_placement placement) {
   Removal_trace trace;
   // Candidates whose collapse failed (ids survive a rebuild), and those the
   // caller skips.
@@ -502,7 +698,7 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
         for (const Dart d : block_hexes(bc, h, block)) key.push_back(hex_id(h.lcc, d));
       std::sort(key.begin(), key.end());
       if (failed.count(key)) continue;
-      const Collapse_report r = collapse_base_complex_sheet(h, bc, b);
+      const Collapse_report r = collapse_base_complex_sheet(h, bc, b, placement);
       if (r.done) {
         trace.steps.push_back({b.width, h.number_of_hexes(), 0, b.weight, std::move(key)});
         failed.clear();  // the removal renumbered the hexes: old keys name nothing now

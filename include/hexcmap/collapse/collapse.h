@@ -41,6 +41,9 @@ struct Collapse_report {
   /// middle layer away from held curves; else at midpoints, which left
   /// fewer hexes inverted).
   bool height_field = false;
+  /// collapse_base_complex_sheet with Merge_placement::stretched, done: the
+  /// stretched placement was used (else the height field was).
+  bool stretched = false;
   std::size_t hexes_before = 0, hexes_after = 0;
   std::size_t vertices_before = 0, vertices_after = 0;
 };
@@ -84,9 +87,27 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 /// meeting at midpoints (one hex sheet after the other), and that result
 /// is kept if it has fewer inverted hexes (`height_field` says which; the
 /// map was then rebuilt).
+///
+/// Merge_placement::stretched places the merged surface by the same height
+/// field, with holds, but its free columns go to T a_l / (a_l + a_r)
+/// rather than T/2, where a_l and a_r are the thicknesses (edges) of the
+/// blocks beside the column on the two sides; and the blocks beside the
+/// sheet are re-sampled to fill the removed layers, as the paper's §5.1
+/// gives a merged component the region of the components it is made of:
+/// on each line of edges from L_0 through the block beside it to its far
+/// face (a_l edges), vertex k (0 at L_0) moves to parameter
+/// (a_l - k) / a_l (a_l + h) from the far face, along the polyline from the
+/// far face through L_0 to L_T (likewise on the L_T side); far faces and
+/// origins stay, and a vertex that two lines move (beside blocks of
+/// different thickness, e.g. next to a pillow) goes to the mean of their
+/// points.  The hexes beside the merged surface are sheared where it
+/// ramps, and may be inverted before the geometry step: no midpoint retry
+/// is made.  Where the lines cannot be followed the height field is used
+/// (`Collapse_report::stretched` says which).
 /// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
-Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc,
-                                            const Base_complex_sheet& bsheet);
+enum class Merge_placement { height_field, stretched };
+Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet,
+                                            Merge_placement placement = Merge_placement::height_field);
 
 /// A candidate by the ids of its hexes, sorted: ids are kept by a rollback
 /// (the map is rebuilt from its arrays), so a key names the same candidate
@@ -122,7 +143,8 @@ struct Removal_trace {
 /// failed: the caller rejected them (align's geometry check).
 using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
-                                const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {});
+                                const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {},
+                                Merge_placement placement = Merge_placement::height_field);
 
 /// `--order search`: a beam search over removal orders.  From each of the
 /// `beam_width` best states (fewest components, then lowest sum of W) every
