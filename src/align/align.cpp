@@ -253,11 +253,11 @@ void set_points(Hex_map& h, const Hex_mesh& mesh) {
 Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align_options& o, std::size_t max_removals,
                                    const Removal_progress& progress, Hex_mesh& output,
                                    std::optional<Geometry_score>& result, double& geometry_seconds,
-                                   std::size_t& rolled_back) {
+                                   std::size_t& rolled_back, std::size_t& kept_stretched) {
   if (max_removals == 0) return remove_candidates(h, 0, o.alpha);  // counts only
   Removal_trace trace;
   std::set<Candidate_key> rejected;
-  rolled_back = 0;
+  rolled_back = kept_stretched = 0;
   for (bool first = true; trace.steps.size() < max_removals; first = false) {
     Hex_mesh before = export_hex_mesh(h);
     const Vertex_tags before_tags = vertex_tags(h);
@@ -273,25 +273,54 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     stage(o, "geometry after " + name);
     Hex_mesh out = export_hex_mesh(h);
     const auto t = Clock::now();
-    const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
+    Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
     geometry_seconds += since(t);
-    const bool inverted = g.quality.inverted > 0;
-    if (inverted || g.quality.min < o.removal_sj_floor) {
-      stage(o, name + " rolled back (" +
-                   (inverted ? std::to_string(g.quality.inverted) + " hexes left inverted"
-                             : "scaled Jacobian min " + short_number(g.quality.min) + " below the floor " +
-                                   short_number(o.removal_sj_floor)) +
-                   "); next candidate");
+    const auto failure = [&](const Geometry_score& score) -> std::string {
+      if (score.quality.inverted > 0) return std::to_string(score.quality.inverted) + " hexes left inverted";
+      if (score.quality.min < o.removal_sj_floor)
+        return "scaled Jacobian min " + short_number(score.quality.min) + " below the floor " +
+               short_number(o.removal_sj_floor);
+      return "";
+    };
+    std::string why = failure(g);
+    if (!why.empty() && o.retry_stretched) {
+      // The same candidate again, from the map as it was, with the
+      // stretched placement (collapse.h): kept if step 3 then passes.
+      stage(o, name + ": " + why + "; again with the stretched placement");
       build_hex_map(before, h);
       set_vertex_tags(h, before_tags);
-      rejected.insert(std::move(step.candidate));
+      Removal_trace again = remove_candidates(h, 1, o.alpha, {}, rejected, Merge_placement::stretched);
+      if (!again.steps.empty() && again.steps.back().candidate == step.candidate) {
+        Hex_mesh stretched = export_hex_mesh(h);
+        const auto t2 = Clock::now();
+        const Geometry_score g2 =
+            restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, stretched);
+        geometry_seconds += since(t2);
+        const std::string why2 = failure(g2);
+        if (why2.empty()) {
+          one = std::move(again);
+          out = std::move(stretched);
+          g = g2;
+          ++kept_stretched;
+        }
+        why = why2.empty() ? "" : why + "; stretched: " + why2;
+      } else {
+        why += again.steps.empty() ? "; its stretched collapse failed" : "; the stretched retry removed another candidate";
+      }
+    }
+    if (!why.empty()) {
+      stage(o, name + " rolled back (" + why + "); next candidate");
+      build_hex_map(before, h);
+      set_vertex_tags(h, before_tags);
+      rejected.insert(std::move(one.steps.back().candidate));
       ++rolled_back;
       continue;
     }
+    Removal_step& kept = one.steps.back();
     set_points(h, out);
     output = std::move(out);
     result = g;
-    trace.steps.push_back(std::move(step));
+    trace.steps.push_back(std::move(kept));
     trace.components_after = one.components_after;
     if (progress) progress(trace.steps.back(), trace.steps.size());
   }
@@ -301,6 +330,9 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
                      " rolled back (the geometry step left hexes inverted" +
                      (o.removal_sj_floor > 0 ? " or the scaled Jacobian min below " + short_number(o.removal_sj_floor) : "") +
                      ")";
+  if (kept_stretched > 0)
+    trace.stopped += "; " + std::to_string(kept_stretched) + " removal" + (kept_stretched > 1 ? "s" : "") +
+                     " kept with the stretched placement";
   return trace;
 }
 
@@ -310,7 +342,7 @@ struct Alignment_run {
   Removal_trace trace;
   Hex_mesh output;
   std::optional<Geometry_score> result;  ///< of the geometry step, when it ran
-  std::size_t hexes_after_removals = 0, sheets_split = 0, rolled_back = 0;
+  std::size_t hexes_after_removals = 0, sheets_split = 0, rolled_back = 0, kept_stretched = 0;
   double seconds_removals = 0, seconds_geometry = 0, seconds_refinement = 0;
 };
 
@@ -329,7 +361,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   };
   if (!search && ref && o.check_each_removal) {
     run.trace = remove_with_geometry(h, *ref, o, max_removals, progress, run.output, run.result, run.seconds_geometry,
-                                     run.rolled_back);
+                                     run.rolled_back, run.kept_stretched);
     run.seconds_removals = since(t1) - run.seconds_geometry;
     run.hexes_after_removals = h.number_of_hexes();
     if (!run.result) {
@@ -456,6 +488,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.hexes_after_removals = run.hexes_after_removals;
   r.sheets_split = run.sheets_split;
   r.rolled_back = run.rolled_back;
+  r.kept_stretched = run.kept_stretched;
   output = std::move(run.output);
 
   stage(o, "checks");

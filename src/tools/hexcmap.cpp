@@ -275,6 +275,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
   j["steps"] = steps;
   j["stopped"] = r.stopped;
   j["rolled_back"] = r.rolled_back;
+  j["kept_stretched"] = r.kept_stretched;
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {
       {"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}, {"refinement", r.seconds_refinement}};
@@ -384,6 +385,9 @@ int main(int argc, char** argv) {
                         "greedy: also roll back a removal after which the geometry step leaves the scaled Jacobian "
                         "min below X (default 0: only a removal that leaves hexes inverted)")
       ->check(CLI::Range(0.0, 1.0));
+  align_cmd->add_flag("--retry-stretched", align_options.retry_stretched,
+                      "greedy: before rolling a removal back, do it again with the stretched placement (the blocks "
+                      "beside the sheet fill its layers) and keep it if the geometry step then passes");
   align_cmd->add_option("--target-hexes", align_options.target_hexes,
                         "hex count the refinement aims at when it runs (default: the input's)");
   align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
@@ -438,12 +442,15 @@ int main(int argc, char** argv) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
     };
     if (*align_cmd) {
-      if (align_options.removal_sj_floor > 0 && (order == "search" || geometry_once || no_optimize)) {
-        std::cerr << "hexcmap: --removal-sj-floor applies to the greedy order with the geometry step after each "
-                     "removal; not with "
-                  << (order == "search" ? "--order search" : geometry_once ? "--geometry-once" : "--no-optimize") << "\n";
-        return 2;
-      }
+      for (const auto& [given, flag] : {std::pair{align_options.removal_sj_floor > 0, "--removal-sj-floor"},
+                                         std::pair{align_options.retry_stretched, "--retry-stretched"}})
+        if (given && (order == "search" || geometry_once || no_optimize)) {
+          std::cerr << "hexcmap: " << flag
+                    << " applies to the greedy order with the geometry step after each removal; not with "
+                    << (order == "search" ? "--order search" : geometry_once ? "--geometry-once" : "--no-optimize")
+                    << "\n";
+          return 2;
+        }
       align_options.search = order == "search";
       align_options.optimize = !no_optimize;
       align_options.refine = !no_refine;

@@ -282,6 +282,36 @@ TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
   }
 }
 
+TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {
+  // On the pair with the floor at 0.5 every removal is rolled back; with
+  // --retry-stretched the first is done again with the stretched placement,
+  // meets the floor and is kept, and the JSON and the stopped line say so.
+  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
+  const std::string args = "align --json --no-refine --removal-sj-floor 0.5 " + path("pair.mesh");
+  const Cli_run plain = run(args + " -o " + path("plain.mesh"));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const auto p = nlohmann::json::parse(plain.out);
+  EXPECT_EQ(p["candidates_removed"], 0);
+  EXPECT_EQ(p["kept_stretched"], 0);
+  const Cli_run r = run(args + " --retry-stretched -o " + path("stretched.mesh"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j["kept_stretched"].get<int>(), 1);
+  EXPECT_LT(j["components_after"].get<int>(), p["components_after"].get<int>());
+  EXPECT_GE(j["sj_after"]["min"].get<double>(), 0.5);
+  EXPECT_EQ(j["inverted_after"], 0);
+  EXPECT_TRUE(j["singularity_preserved"].get<bool>());
+  EXPECT_NE(j["stopped"].get<std::string>().find("kept with the stretched placement"), std::string::npos) << j["stopped"];
+  const Cli_run info = run("info --json " + path("stretched.mesh"));
+  ASSERT_EQ(info.status, 0) << info.err;
+  for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
+    const Cli_run bad = run("align --retry-stretched " + other + " " + path("pair.mesh") + " -o " + path("x.mesh"));
+    EXPECT_EQ(bad.status, 2) << other;
+    EXPECT_NE(bad.err.find("--retry-stretched"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
+  }
+}
+
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
   const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));

@@ -103,6 +103,38 @@ RC_GTEST_PROP(AlignProperties, RemovalsBelowTheSjFloorAreRolledBack, ()) {
   }
 }
 
+RC_GTEST_PROP(AlignProperties, StretchedRetriesKeepEveryInvariant, ()) {
+  // Align_options::retry_stretched: a removal that misses the floor is done
+  // again with the stretched placement before it is rolled back.  Whatever
+  // is kept, either way, keeps the singularity structure and the floor; a
+  // removal kept on its retry is counted and said; where none is, the run
+  // is the run without retries, array for array.
+  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
+  Hex_mesh m = generate::offset_pillow_pair(1, h, k);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  Align_options o;
+  o.removal_sj_floor = *rc::gen::element(0.3, 0.5);
+  o.refine = false;  // the floor is then checked on the result itself
+  Hex_mesh plain_out, out;
+  const Align_report plain = align(m, plain_out, o);
+  o.retry_stretched = true;
+  const Align_report r = align(m, out, o);
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.components_confirmed);
+  RC_ASSERT(r.sj_after.inverted == 0u);
+  RC_ASSERT(r.kept_stretched <= r.candidates_removed);
+  if (r.kept_stretched > 0u) RC_ASSERT(r.stopped.find("stretched placement") != std::string::npos);
+  if (r.candidates_removed > 0u) RC_ASSERT(r.sj_after.min >= o.removal_sj_floor);
+  RC_ASSERT(plain.kept_stretched == 0u);
+  RC_TAG(r.kept_stretched > 0u ? "a removal kept stretched" : "none kept stretched");
+  if (r.kept_stretched == 0u) {
+    RC_ASSERT(out.hexes == plain_out.hexes);
+    RC_ASSERT(out.points == plain_out.points);
+  }
+}
+
 TEST(Align, GeometryAfterEachRemovalKeepsTheRemovalsItUntangles) {
   // On the pair every removal can be untangled: restoring the geometry
   // after each one (the default) and once at the end remove the same

@@ -15,6 +15,9 @@
 //     Jacobian minimum below removal_sj_floor) is rolled back (the map
 //     rebuilt as it was) and its candidate skipped (remove_candidates'
 //     `skip`), and the loop goes on; Align_report::rolled_back counts them;
+//     with `retry_stretched` such a removal is first done again with the
+//     stretched placement (the blocks beside the sheet fill its layers)
+//     and kept if step 3 then passes;
 //  2b. refinement (collapse/refine.h), when the result of step 3 misses a
 //     geometry target: the most stretched hex sheets are split until the
 //     hex count is back near a target (default: the input's), as the
@@ -71,6 +74,11 @@ struct Align_options {
   /// Jacobian minimum below this floor (0: only when it leaves a hex
   /// inverted, i.e. at or below 0).  Greedy with check_each_removal only.
   double removal_sj_floor = 0;
+  /// Step 2': before rolling a removal back, do it again from the map as
+  /// it was with the stretched placement (collapse.h, Merge_placement) and
+  /// run step 3 again; kept if that passes (Align_report::kept_stretched).
+  /// Greedy with check_each_removal only.
+  bool retry_stretched = false;
   /// The geometry targets: step 3 tries a second untangling (with the
   /// coverage term) when the first leaves inverted hexes or misses
   /// `hausdorff_target`; step 2b is tried when the result misses one of
@@ -102,6 +110,7 @@ struct Align_report {
   std::vector<Align_step> steps;
   std::string stopped;  ///< why the removal loop ended
   std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
+  std::size_t kept_stretched = 0;  ///< step 2': removals kept on their retry_stretched retry
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
 
