@@ -258,9 +258,28 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
   Removal_trace trace;
   std::set<Candidate_key> rejected;
   rolled_back = kept_stretched = 0;
+  const auto failure = [&](const Geometry_score& score) -> std::string {
+    if (score.quality.inverted > 0) return std::to_string(score.quality.inverted) + " hexes left inverted";
+    if (score.quality.min < o.removal_sj_floor)
+      return "scaled Jacobian min " + short_number(score.quality.min) + " below the floor " +
+             short_number(o.removal_sj_floor);
+    return "";
+  };
+  // Step 3 on the map as it is, into `out`, timed.
+  const auto geometry = [&](Hex_mesh& out) {
+    out = export_hex_mesh(h);
+    const auto t = Clock::now();
+    const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
+    geometry_seconds += since(t);
+    return g;
+  };
   for (bool first = true; trace.steps.size() < max_removals; first = false) {
     Hex_mesh before = export_hex_mesh(h);
     const Vertex_tags before_tags = vertex_tags(h);
+    const auto restore_map = [&] {
+      build_hex_map(before, h);
+      set_vertex_tags(h, before_tags);
+    };
     Removal_trace one = remove_candidates(h, 1, o.alpha, {}, rejected);
     if (first) {
       trace.components_before = trace.components_after = one.components_before;
@@ -268,34 +287,20 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     }
     trace.stopped = one.stopped;
     if (one.steps.empty()) break;
-    Removal_step& step = one.steps.back();
     const std::string name = "removal " + std::to_string(trace.steps.size() + 1);
     stage(o, "geometry after " + name);
-    Hex_mesh out = export_hex_mesh(h);
-    const auto t = Clock::now();
-    Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
-    geometry_seconds += since(t);
-    const auto failure = [&](const Geometry_score& score) -> std::string {
-      if (score.quality.inverted > 0) return std::to_string(score.quality.inverted) + " hexes left inverted";
-      if (score.quality.min < o.removal_sj_floor)
-        return "scaled Jacobian min " + short_number(score.quality.min) + " below the floor " +
-               short_number(o.removal_sj_floor);
-      return "";
-    };
+    Hex_mesh out;
+    Geometry_score g = geometry(out);
     std::string why = failure(g);
     if (!why.empty() && o.retry_stretched) {
       // The same candidate again, from the map as it was, with the
       // stretched placement (collapse.h): kept if step 3 then passes.
       stage(o, name + ": " + why + "; again with the stretched placement");
-      build_hex_map(before, h);
-      set_vertex_tags(h, before_tags);
+      restore_map();
       Removal_trace again = remove_candidates(h, 1, o.alpha, {}, rejected, Merge_placement::stretched);
-      if (!again.steps.empty() && again.steps.back().candidate == step.candidate) {
-        Hex_mesh stretched = export_hex_mesh(h);
-        const auto t2 = Clock::now();
-        const Geometry_score g2 =
-            restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, stretched);
-        geometry_seconds += since(t2);
+      if (!again.steps.empty() && again.steps.back().candidate == one.steps.back().candidate) {
+        Hex_mesh stretched;
+        const Geometry_score g2 = geometry(stretched);
         const std::string why2 = failure(g2);
         if (why2.empty()) {
           one = std::move(again);
@@ -310,29 +315,26 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     }
     if (!why.empty()) {
       stage(o, name + " rolled back (" + why + "); next candidate");
-      build_hex_map(before, h);
-      set_vertex_tags(h, before_tags);
+      restore_map();
       rejected.insert(std::move(one.steps.back().candidate));
       ++rolled_back;
       continue;
     }
-    Removal_step& kept = one.steps.back();
     set_points(h, out);
     output = std::move(out);
     result = g;
-    trace.steps.push_back(std::move(kept));
+    trace.steps.push_back(std::move(one.steps.back()));
     trace.components_after = one.components_after;
     if (progress) progress(trace.steps.back(), trace.steps.size());
   }
   if (trace.steps.size() >= max_removals) trace.stopped = "reached the limit of " + std::to_string(max_removals) + " removals";
+  const auto removals = [](std::size_t n) { return std::to_string(n) + " removal" + (n > 1 ? "s" : ""); };
   if (rolled_back > 0)
-    trace.stopped += "; " + std::to_string(rolled_back) + " removal" + (rolled_back > 1 ? "s" : "") +
-                     " rolled back (the geometry step left hexes inverted" +
+    trace.stopped += "; " + removals(rolled_back) + " rolled back (the geometry step left hexes inverted" +
                      (o.removal_sj_floor > 0 ? " or the scaled Jacobian min below " + short_number(o.removal_sj_floor) : "") +
                      ")";
   if (kept_stretched > 0)
-    trace.stopped += "; " + std::to_string(kept_stretched) + " removal" + (kept_stretched > 1 ? "s" : "") +
-                     " kept with the stretched placement";
+    trace.stopped += "; " + removals(kept_stretched) + " kept with the stretched placement";
   return trace;
 }
 

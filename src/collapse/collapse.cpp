@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/hex_index.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -404,23 +405,10 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
 bool lines_beyond(const Hex_mesh& arrays, const Base_complex& bc, const std::vector<std::uint32_t>& sheet_hexes,
                   const std::unordered_set<std::uint32_t>& layer,
                   std::unordered_map<std::uint32_t, std::vector<std::vector<std::uint32_t>>>& lines) {
-  // Quads by sorted corner ids -> (hex, face).
-  struct Key_hash {
-    std::size_t operator()(const std::array<std::uint32_t, 4>& k) const {
-      std::size_t x = 0;
-      for (const auto v : k) x = x * 1000003u ^ v;
-      return x;
-    }
-  };
-  std::unordered_map<std::array<std::uint32_t, 4>, std::vector<std::pair<std::uint32_t, int>>, Key_hash> quads;
-  const auto key_of = [&](std::uint32_t hex, int f) {
-    std::array<std::uint32_t, 4> k;
-    for (int i = 0; i < 4; ++i) k[i] = arrays.hexes[hex][hex_faces_outward[f][i]];
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  for (std::uint32_t x = 0; x < arrays.hexes.size(); ++x)
-    for (int f = 0; f < 6; ++f) quads[key_of(x, f)].push_back({x, f});
+  // The hex across each quad: H's beta3 in index form (dart 24 hex + 4 face
+  // + position) as the base-complex extraction left it, still valid: the
+  // map is unchanged until the first contraction.
+  const Hex_index_view g(bc.h_beta3);
   // The corner of `hex` joined by a hex edge to corner c of face f, on the
   // opposite face.
   const auto across = [&](std::uint32_t hex, int f, int c) {
@@ -445,11 +433,10 @@ bool lines_beyond(const Hex_mesh& arrays, const Base_complex& bc, const std::vec
     for (int i = 0; i < 4; ++i) line[i] = {front[i] = arrays.hexes[x][hex_faces_outward[face][i]]};
     std::uint32_t cur = x, block = std::numeric_limits<std::uint32_t>::max();
     for (int in_face = face;;) {
-      std::uint32_t y = std::numeric_limits<std::uint32_t>::max();
-      int fy = -1;
-      for (const auto& [hex, f] : quads.at(key_of(cur, in_face)))
-        if (hex != cur) y = hex, fy = f;
-      if (fy < 0) break;  // the boundary
+      const Hex_index::Idx twin = g.b3(24 * cur + 4 * static_cast<Hex_index::Idx>(in_face));
+      if (twin == Hex_index::no_dart) break;  // the boundary
+      const std::uint32_t y = Hex_index_view::hex(twin);
+      const int fy = static_cast<int>(twin % 24 / 4);
       if (block == std::numeric_limits<std::uint32_t>::max()) block = bc.hex_block[y];
       else if (bc.hex_block[y] != block) break;  // the block's far face
       for (int i = 0; i < 4; ++i) {

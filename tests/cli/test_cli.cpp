@@ -41,6 +41,18 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(x.hexes, y.hexes) << a << " vs " << b;
   }
 
+  /// `option` (with its value, if any) belongs to the greedy loop with the
+  /// geometry after each removal: with --order search, --geometry-once or
+  /// --no-optimize, align on `mesh` exits 2, names `flag` and writes nothing.
+  void expect_greedy_loop_only(const std::string& option, const std::string& flag, const std::string& mesh) const {
+    for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
+      const Cli_run bad = run("align " + option + " " + other + " " + path(mesh) + " -o " + path("x.mesh"));
+      EXPECT_EQ(bad.status, 2) << other;
+      EXPECT_NE(bad.err.find(flag), std::string::npos) << bad.err;
+      EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
+    }
+  }
+
   Cli_run run(const std::string& args) const {
     const std::string err = path("stderr.txt");
     const std::string cmd = std::string(HEXCMAP_EXE) + " " + args + " 2>" + err;
@@ -274,12 +286,7 @@ TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_EQ(nlohmann::json::parse(d.out)["rolled_back"], 0);
   // The floor belongs to the greedy loop with the geometry after each removal.
-  for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
-    const Cli_run bad = run("align --removal-sj-floor 0.5 " + other + " " + path("pair.mesh") + " -o " + path("x.mesh"));
-    EXPECT_EQ(bad.status, 2) << other;
-    EXPECT_NE(bad.err.find("--removal-sj-floor"), std::string::npos) << bad.err;
-    EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
-  }
+  expect_greedy_loop_only("--removal-sj-floor 0.5", "--removal-sj-floor", "pair.mesh");
 }
 
 TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {
@@ -304,12 +311,7 @@ TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {
   EXPECT_NE(j["stopped"].get<std::string>().find("kept with the stretched placement"), std::string::npos) << j["stopped"];
   const Cli_run info = run("info --json " + path("stretched.mesh"));
   ASSERT_EQ(info.status, 0) << info.err;
-  for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
-    const Cli_run bad = run("align --retry-stretched " + other + " " + path("pair.mesh") + " -o " + path("x.mesh"));
-    EXPECT_EQ(bad.status, 2) << other;
-    EXPECT_NE(bad.err.find("--retry-stretched"), std::string::npos) << bad.err;
-    EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
-  }
+  expect_greedy_loop_only("--retry-stretched", "--retry-stretched", "pair.mesh");
 }
 
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
