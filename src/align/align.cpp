@@ -169,6 +169,17 @@ Geometry_score score(const Hex_mesh& out, const Reference& ref, const Align_opti
   return g;
 }
 
+/// The role each vertex of `out` moves by in step 3 (output_roles; curve
+/// vertices slide on the surface when the input has no feature curve).
+std::vector<Vertex_role> geometry_roles(const Reference& ref, const Hex_mesh& out,
+                                        const std::vector<std::uint32_t>& origin, const Split_vertices& split) {
+  std::vector<Vertex_role> role = output_roles(out, origin, ref.features, split, ref.curves);
+  if (ref.curves.empty())
+    for (Vertex_role& r : role)
+      if (r == Vertex_role::curve) r = Vertex_role::surface;
+  return role;
+}
+
 /// Step 3 of align(): boundary and features back on the input; untangle
 /// with the boundary sliding on it, without the coverage term and, if that
 /// leaves inverted hexes or misses `hausdorff_target`, with it too (keeping
@@ -181,9 +192,8 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
                                 const Split_vertices& split, const Align_options& o, Hex_mesh& out) {
   const Boundary_surface& surface = ref.surface;
   const Feature_curves& curves = ref.curves;
-  std::vector<Vertex_role> role = output_roles(out, origin, ref.features, split, curves);
+  const std::vector<Vertex_role> role = geometry_roles(ref, out, origin, split);
   for (std::size_t v = 0; v < role.size(); ++v) {
-    if (role[v] == Vertex_role::curve && curves.empty()) role[v] = Vertex_role::surface;
     if (role[v] == Vertex_role::corner) out.points[v] = ref.mesh.points[origin[v]];
     if (role[v] == Vertex_role::curve) out.points[v] = curves.closest_point(out.points[v]);
     if (role[v] == Vertex_role::surface) out.points[v] = surface.closest_point(out.points[v]);
@@ -233,6 +243,26 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
 /// Tells Align_options::stage, when set, that stage `s` starts.
 void stage(const Align_options& o, const std::string& s) {
   if (o.stage) o.stage(s);
+}
+
+/// Step 3c: the polish (geometry/smooth.h) of `out`, the result of step 3
+/// scored `score`, on a copy; kept (and `score` updated) when it leaves no
+/// hex inverted, misses no target `out` met, and leaves the Hausdorff ratio
+/// within the larger of `out`'s and hausdorff_target.
+bool polish_result(const Reference& ref, const std::vector<std::uint32_t>& origin, const Split_vertices& split,
+                   const Align_options& o, Hex_mesh& out, Geometry_score& score) {
+  Hex_mesh polished = out;
+  if (polish(polished, ref.surface, ref.curves, geometry_roles(ref, out, origin, split)).moves == 0) return false;
+  const Geometry_score g = ::hexcmap::score(polished, ref, o);
+  const bool kept = g.quality.inverted == 0 && g.misses <= score.misses && g.quality.min > score.quality.min &&
+                    g.hausdorff <= std::max(score.hausdorff, o.hausdorff_target);
+  stage(o, "polish: scaled Jacobian min " + short_number(score.quality.min) + " -> " + short_number(g.quality.min) +
+               ", Hausdorff " + short_number(score.hausdorff) + " -> " + short_number(g.hausdorff) +
+               (kept ? ": kept" : ": not kept"));
+  if (!kept) return false;
+  out = std::move(polished);
+  score = g;
+  return true;
 }
 
 /// Moves the map's vertices to `mesh.points` (same vertex ids).
@@ -345,6 +375,7 @@ struct Alignment_run {
   Hex_mesh output;
   std::optional<Geometry_score> result;  ///< of the geometry step, when it ran
   std::size_t hexes_after_removals = 0, sheets_split = 0, rolled_back = 0, kept_stretched = 0;
+  bool polished = false;
   double seconds_removals = 0, seconds_geometry = 0, seconds_refinement = 0;
 };
 
@@ -396,6 +427,8 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   // restored geometry, which step 3 then restores again; the better
   // result is kept.  (Where hexes stay inverted, splitting did not help
   // in any measured case and costs minutes.)
+  std::vector<std::uint32_t> origin = vertex_tags(h).origin;  // of run.output's vertices
+  Split_vertices split_kept{h.number_of_vertices(), {}};
   if (o.refine && run.result->quality.inverted == 0 && run.result->misses > 0) {
     stage(o, "refinement");
     const auto t3 = Clock::now();
@@ -406,13 +439,26 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
     if (splits > 0) {
       Hex_mesh refined = export_hex_mesh(h);
       const Geometry_score g = restore_geometry(*ref, vertex_tags(h).origin, split, o, refined);
-      if (g.better_than(*run.result)) {
+      const bool kept = g.better_than(*run.result);
+      stage(o, "refinement: " + std::to_string(splits) + " sheets split, " + std::to_string(refined.hexes.size()) +
+                   " hexes, scaled Jacobian " + short_number(g.quality.min) + " / " + short_number(g.quality.mean) + ", " +
+                   std::to_string(g.quality.inverted) + " inverted, Hausdorff " + short_number(g.hausdorff) +
+                   (kept ? ": kept" : ": not kept"));
+      if (kept) {
         run.output = std::move(refined);
         run.result = g;
         run.sheets_split = splits;
+        origin = vertex_tags(h).origin;
+        split_kept = split;
       }
     }
     run.seconds_refinement = since(t3);
+  }
+  if (o.polish && run.result->quality.inverted == 0) {
+    stage(o, "polish");
+    const auto t4 = Clock::now();
+    run.polished = polish_result(*ref, origin, split_kept, o, run.output, *run.result);
+    run.seconds_geometry += since(t4);
   }
   return run;
 }
@@ -491,6 +537,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.sheets_split = run.sheets_split;
   r.rolled_back = run.rolled_back;
   r.kept_stretched = run.kept_stretched;
+  r.polished = run.polished;
   output = std::move(run.output);
 
   stage(o, "checks");

@@ -43,7 +43,106 @@ std::vector<std::vector<std::uint32_t>> hexes_at_vertices(const Hex_mesh& mesh) 
   return at;
 }
 
+/// Soft minimum (log-sum-exp) of the 9 values of each of `hexes`.
+double soft_min(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, double k) {
+  double m = 1.0;
+  std::vector<double> values;
+  values.reserve(9 * hexes.size());
+  for (const std::uint32_t h : hexes) {
+    Hex_points p;
+    for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
+    for (const double x : scaled_jacobian_values(p)) values.push_back(x), m = std::min(m, x);
+  }
+  double sum = 0;
+  for (const double x : values) sum += std::exp(-k * (x - m));
+  return m - std::log(sum) / k;
+}
+
 }  // namespace
+
+Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                        const std::vector<Vertex_role>& role, const Polish_options& o) {
+  Smoothing_report r;
+  r.before = summarize_quality(mesh);
+  const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(mesh);
+  const auto project = [&](std::uint32_t v, const Point3& p) {
+    if (role[v] == Vertex_role::surface) return surface.closest_point(p);
+    if (role[v] == Vertex_role::curve) return curves.closest_point(p);
+    return p;
+  };
+  double last_min = -2;
+  int stalled = 0;
+  for (; r.passes < o.sweeps; ++r.passes) {
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    const double min = sj.empty() ? 1.0 : *std::min_element(sj.begin(), sj.end());
+    stalled = min < last_min + o.stall_gain ? stalled + 1 : 0;
+    if (stalled >= o.stall_sweeps) break;
+    last_min = std::max(last_min, min);
+    std::vector<std::pair<double, std::uint32_t>> active;
+    {
+      std::vector<double> worst(mesh.points.size(), 2.0);
+      for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h)
+        if (sj[h] < o.below)
+          for (const auto v : mesh.hexes[h]) worst[v] = std::min(worst[v], sj[h]);
+      for (std::uint32_t v = 0; v < worst.size(); ++v)
+        if (worst[v] < 2.0 && role[v] != Vertex_role::corner) active.push_back({worst[v], v});
+    }
+    std::sort(active.begin(), active.end());
+    std::size_t moves = 0;
+    for (const auto& [w, v] : active) {
+      const Point3 old = mesh.points[v];
+      const auto& hexes = hexes_at[v];
+      double edge = 0;
+      std::size_t edges = 0;
+      for (const auto h : hexes)
+        for (const auto& e : hex_edges) {
+          const auto a = mesh.hexes[h][e[0]], b = mesh.hexes[h][e[1]];
+          if (a == v || b == v) edge += distance(mesh.points[a], mesh.points[b]), ++edges;
+        }
+      edge /= static_cast<double>(edges);
+      // The soft minimum's gradient by central differences.
+      Point3 g{0, 0, 0};
+      const double delta = 1e-4 * edge;
+      for (int k = 0; k < 3; ++k) {
+        mesh.points[v][k] = old[k] + delta;
+        const double up = soft_min(mesh, hexes, o.softness);
+        mesh.points[v][k] = old[k] - delta;
+        const double down = soft_min(mesh, hexes, o.softness);
+        mesh.points[v][k] = old[k];
+        g[k] = (up - down) / (2 * delta);
+      }
+      if (role[v] == Vertex_role::surface) {
+        Point3 normal;
+        surface.closest_point(old, normal);
+        const double n = dot(g, normal);
+        for (int k = 0; k < 3; ++k) g[k] -= n * normal[k];
+      } else if (role[v] == Vertex_role::curve) {
+        Point3 tangent;
+        curves.closest_point(old, tangent);
+        const double t = dot(g, tangent);
+        for (int k = 0; k < 3; ++k) g[k] = t * tangent[k];
+      }
+      g = unit(g);
+      if (dot(g, g) == 0) continue;
+      const Local_quality q_old = local_quality(mesh, hexes);
+      Local_quality best = q_old;
+      Point3 best_p = old;
+      for (const double t : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
+        Point3 p = old;
+        for (int k = 0; k < 3; ++k) p[k] += t * edge * g[k];
+        mesh.points[v] = project(v, p);
+        const Local_quality q = local_quality(mesh, hexes);
+        if (q.better_than(best)) best = q, best_p = mesh.points[v];
+      }
+      mesh.points[v] = best_p;
+      if (best_p != old) ++moves;
+    }
+    r.moves += moves;
+    if (moves == 0) break;
+  }
+  r.after = summarize_quality(mesh);
+  return r;
+}
 
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Smoothing_options& o) {

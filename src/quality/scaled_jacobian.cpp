@@ -63,6 +63,15 @@ double scaled_jacobian(const Hex_points& p) {
   return std::min(c, scaled_jacobian_corners(p));
 }
 
+std::array<double, 9> scaled_jacobian_values(const Hex_points& p) {
+  std::array<double, 9> v;
+  for (int i = 0; i < 8; ++i) v[i] = corner_value(p, i);
+  v[8] = centre_value(p);
+  for (double& x : v)
+    if (std::isnan(x)) x = degenerate_value;
+  return v;
+}
+
 bool is_degenerate(const Hex_points& p) {
   if (std::isnan(centre_value(p))) return true;
   for (int i = 0; i < 8; ++i)

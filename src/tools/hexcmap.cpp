@@ -276,6 +276,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
   j["stopped"] = r.stopped;
   j["rolled_back"] = r.rolled_back;
   j["kept_stretched"] = r.kept_stretched;
+  j["polished"] = r.polished;
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {
       {"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}, {"refinement", r.seconds_refinement}};
@@ -375,8 +376,9 @@ int main(int argc, char** argv) {
   align_cmd->add_option("--feature-angle", align_options.feature_angle,
                         "dihedral angle (degrees) above which a boundary edge is a feature (default 35)");
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
-  bool no_refine = false;
+  bool no_refine = false, no_polish = false;
   align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
+  align_cmd->add_flag("--no-polish", no_polish, "no final max-min polish of the scaled Jacobian");
   bool geometry_once = false;
   align_cmd->add_flag("--geometry-once", geometry_once,
                       "greedy: restore the geometry once after all removals, and keep a removal it leaves hexes "
@@ -454,6 +456,7 @@ int main(int argc, char** argv) {
       align_options.search = order == "search";
       align_options.optimize = !no_optimize;
       align_options.refine = !no_refine;
+      align_options.polish = !no_polish;
       align_options.check_each_removal = !geometry_once;
       align_options.stage = [&](const std::string& stage) { announce(stage); };
       align_options.progress = [&](const Align_step& s) {

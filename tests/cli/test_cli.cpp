@@ -314,6 +314,30 @@ TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {
   expect_greedy_loop_only("--retry-stretched", "--retry-stretched", "pair.mesh");
 }
 
+TEST_F(Cli, AlignNoPolishSkipsStepSevenAndSaysSo) {
+  // On this pair the polish moves vertices but cannot raise the minimum
+  // (0.468 either way): it is not kept, and the file is the one written
+  // with --no-polish, byte for byte.
+  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
+  const std::string args = "align --json --no-refine -p 1 " + path("pair.mesh");
+  const Cli_run with = run(args + " -o " + path("with.mesh"));
+  const Cli_run without = run(args + " --no-polish -o " + path("without.mesh"));
+  ASSERT_EQ(with.status, 0) << with.err;
+  ASSERT_EQ(without.status, 0) << without.err;
+  const auto a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
+  ASSERT_TRUE(a["polished"].is_boolean());
+  EXPECT_FALSE(b["polished"].get<bool>());
+  EXPECT_GE(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
+  const auto slurp = [&](const std::string& f) {
+    std::ifstream in(path(f));
+    std::stringstream t;
+    t << in.rdbuf();
+    return t.str();
+  };
+  if (!a["polished"].get<bool>()) EXPECT_EQ(slurp("with.mesh"), slurp("without.mesh"));
+  else EXPECT_GT(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
+}
+
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("pair.mesh")).status, 0);
   const Cli_run zero = run("align --json -p 0 " + path("pair.mesh") + " -o " + path("same.mesh"));

@@ -49,6 +49,58 @@ TEST(Smooth, NeverMakesAGoodMeshWorse) {
   EXPECT_LT(hausdorff_ratio(m, reference), 0.02);
 }
 
+// Interior vertices of a 4x4x4 grid pushed along x in alternate layers: no
+// hex is inverted, but the minimum is low.  The polish lifts it without
+// moving corners off the input or boundary vertices off its surface.
+TEST(Polish, LiftsTheMinimumAndKeepsTheBoundary) {
+  const Hex_mesh reference = generate::grid(4, 4, 4);
+  Hex_mesh m = reference;
+  const auto id = [](int x, int y, int z) { return static_cast<std::uint32_t>((z * 5 + y) * 5 + x); };
+  for (int z = 1; z < 4; ++z)
+    for (int y = 1; y < 4; ++y)
+      for (int x = 1; x < 4; ++x) m.points[id(x, y, z)][0] += z % 2 ? 0.45 : -0.45;
+  // A surface vertex slid along its face (it stays on the surface).
+  m.points[id(2, 2, 0)] = {2.45, 2.4, 0.0};
+  const Boundary_features features = detect_features(reference);
+  const Boundary_surface surface(reference);
+  const Feature_curves curves(reference, features);
+  const Quality_summary before = summarize_quality(m);
+  ASSERT_EQ(before.inverted, 0u);
+  ASSERT_LT(before.min, 0.5);
+  const std::vector<double> sj_before = scaled_jacobians(m);
+  const Smoothing_report r = polish(m, surface, curves, features.role);
+  EXPECT_EQ(r.before.min, before.min);
+  EXPECT_EQ(r.after.inverted, 0u);
+  EXPECT_GT(r.after.min, before.min + 0.2);
+  EXPECT_GT(r.moves, 0u);
+  for (std::uint32_t v = 0; v < m.points.size(); ++v) {
+    if (features.role[v] == Vertex_role::corner) EXPECT_EQ(m.points[v], reference.points[v]);
+    if (features.role[v] != Vertex_role::interior) EXPECT_NEAR(surface.distance(m.points[v]), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(hausdorff_ratio(m, reference), 0.0, 1e-9);
+}
+
+// Hexes at or above `below` are not worked on: a uniformly sheared grid
+// (scaled Jacobian 0.8 everywhere) is left exactly as it is, and with
+// `below` above 0.8 it is still never made worse.
+TEST(Polish, LeavesHexesAboveTheThresholdAloneAndNeverWorsens) {
+  Hex_mesh m = generate::grid(3, 3, 3);
+  for (Point3& p : m.points) p[0] += 0.75 * p[2];  // shear: cos = 0.8
+  const Hex_mesh sheared = m;
+  const Boundary_features features = detect_features(sheared);
+  const Boundary_surface surface(sheared);
+  const Feature_curves curves(sheared, features);
+  ASSERT_NEAR(summarize_quality(m).min, 0.8, 1e-9);
+  const Smoothing_report r = polish(m, surface, curves, features.role);
+  EXPECT_EQ(r.moves, 0u);
+  EXPECT_EQ(m.points, sheared.points);
+  Polish_options o;
+  o.below = 0.95;
+  const Smoothing_report r2 = polish(m, surface, curves, features.role, o);
+  EXPECT_GE(r2.after.min, r2.before.min);
+  EXPECT_EQ(r2.after.inverted, 0u);
+}
+
 // The reference has a bump (the centre of its top face raised by 0.25); the
 // mesh is the flat grid, which leaves the bump's tip uncovered.  Coverage
 // repair lifts the centre vertex onto the tip; with a quality bound that

@@ -7,6 +7,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "hexcmap/align/align.h"
@@ -131,6 +132,43 @@ RC_GTEST_PROP(AlignProperties, StretchedRetriesKeepEveryInvariant, ()) {
   RC_TAG(r.kept_stretched > 0u ? "a removal kept stretched" : "none kept stretched");
   if (r.kept_stretched == 0u) {
     RC_ASSERT(out.hexes == plain_out.hexes);
+    RC_ASSERT(out.points == plain_out.points);
+  }
+}
+
+RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
+  // Align_options::polish (step 3c) runs after the removals: the removals
+  // are those of the run without it; its result is kept only when it
+  // raises the scaled Jacobian minimum, inverts nothing and keeps the
+  // Hausdorff ratio within the larger of the run's and the target; where
+  // it is not kept the output is the run's without it, array for array.
+  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
+  Hex_mesh m = generate::offset_pillow_pair(1, h, k);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  Align_options o;
+  o.max_removals = *rc::gen::inRange<std::size_t>(1, 3);
+  o.check_each_removal = *rc::gen::arbitrary<bool>();
+  o.refine = false;
+  o.polish = false;
+  Hex_mesh plain_out, out;
+  const Align_report plain = align(m, plain_out, o);
+  o.polish = true;
+  const Align_report r = align(m, out, o);
+  RC_ASSERT(!plain.polished);
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.components_confirmed);
+  RC_ASSERT(r.candidates_removed == plain.candidates_removed);
+  RC_ASSERT(r.components_after == plain.components_after);
+  RC_ASSERT(out.hexes == plain_out.hexes);
+  RC_ASSERT(r.sj_after.min >= plain.sj_after.min);
+  RC_TAG(r.polished ? "polished" : "not polished");
+  if (r.polished) {
+    RC_ASSERT(r.sj_after.min > plain.sj_after.min);
+    RC_ASSERT(r.sj_after.inverted == 0u);
+    RC_ASSERT(r.hausdorff_ratio <= std::max(plain.hausdorff_ratio, o.hausdorff_target));
+  } else {
     RC_ASSERT(out.points == plain_out.points);
   }
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hexcmap/generate/generators.h"
@@ -70,6 +71,19 @@ TEST(ScaledJacobian, CentreCatchesWhatCornersMiss) {
                          {0.0, 1.5, 1.0}, {-0.5, -0.25, 1.25}}};
   EXPECT_NEAR(scaled_jacobian_corners(p), 0.0591827, 1e-6);
   EXPECT_NEAR(scaled_jacobian(p), -0.3447201, 1e-6);
+}
+
+TEST(ScaledJacobian, ValuesAreTheCornersThenTheCentre) {
+  const Hex_points p = {{{-1.25, 1.0, -1.0}, {0.25, 1.0, 0.75}, {1.0, 0.25, -0.25},
+                         {-1.25, 0.5, 1.0}, {-0.75, -0.25, 0.75}, {0.75, 1.25, 1.0},
+                         {0.0, 1.5, 1.0}, {-0.5, -0.25, 1.25}}};
+  const std::array<double, 9> v = scaled_jacobian_values(p);
+  EXPECT_DOUBLE_EQ(*std::min_element(v.begin(), v.begin() + 8), scaled_jacobian_corners(p));
+  EXPECT_DOUBLE_EQ(v[8], scaled_jacobian(p));  // here the centre is the minimum
+  for (const double x : scaled_jacobian_values(unit_cube())) EXPECT_DOUBLE_EQ(x, 1.0);
+  Hex_points flat = unit_cube();
+  flat[4] = flat[0];  // a vanishing edge at corner 0
+  EXPECT_EQ(scaled_jacobian_values(flat)[0], degenerate_value);
 }
 
 TEST(ScaledJacobian, DegenerateHexGetsDocumentedValue) {

@@ -37,6 +37,12 @@
 //     order's; the first result with no inverted hex is kept (Align_report
 //     ::stopped says so).  A wide late removal is the usual cause: on Joint
 //     the search's second removal (width 36) leaves 11 hexes inverted.
+//  3c. polish (geometry/smooth.h, polish) of the result of steps 2b-3,
+//     in each run of the back-off too: a local max-min of the scaled
+//     Jacobian on the vertices of its hexes below 0.5; kept when it leaves
+//     no hex inverted, raises the minimum, misses no target the result met
+//     and keeps the Hausdorff ratio within the larger of the result's and
+//     hausdorff_target (Align_report::polished);
 //  4. checks on the output arrays, rebuilt from scratch: they build into a
 //     valid map, the singularity signature equals the input's, and the
 //     base-complex gives the components the loop reported.
@@ -91,6 +97,8 @@ struct Align_options {
   bool refine = true;
   std::size_t target_hexes = 0;
   double min_stretch = 1.25;
+  /// Step 3c (with `optimize`).
+  bool polish = true;
   std::function<void(const Align_step&)> progress;  ///< after each removal
   std::function<void(const std::string&)> stage;    ///< at the start of each stage
 };
@@ -111,6 +119,7 @@ struct Align_report {
   std::string stopped;  ///< why the removal loop ended
   std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
   std::size_t kept_stretched = 0;  ///< step 2': removals kept on their retry_stretched retry
+  bool polished = false;           ///< step 3c's result was kept
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
 

@@ -39,6 +39,32 @@ struct Smoothing_report {
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Smoothing_options& options = {});
 
+/// Polishing of the poorest hexes: a local max-min of the scaled Jacobian.
+/// Each sweep takes the vertices of the hexes below `below` (corners
+/// excepted), poorest neighbourhood first, and moves each along the
+/// gradient of a soft minimum (log-sum-exp, sharpness `softness`) of the 9
+/// values (scaled_jacobian_values) of its hexes, restricted by its role
+/// (the tangent plane of the boundary surface, the tangent of the feature
+/// curve) and projected back as smooth() does; steps of 0.2 down to 0.005
+/// times its mean edge length are tried and the best is kept if it beats
+/// the current position by smooth()'s lexicographic rule (fewer inverted,
+/// higher minimum, higher mean).  So no vertex's neighbourhood gets worse,
+/// and where the pattern search of smooth() stalls on coarse steps this
+/// goes on.  Stops after `sweeps` sweeps, after one that moves nothing, or
+/// once `stall_sweeps` sweeps in a row have raised the mesh's minimum by
+/// less than `stall_gain` each.
+struct Polish_options {
+  double below = 0.5;
+  int sweeps = 100;
+  double softness = 40;
+  int stall_sweeps = 5;
+  double stall_gain = 1e-4;
+};
+
+/// \pre as smooth()
+Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                        const std::vector<Vertex_role>& role, const Polish_options& options = {});
+
 /// Coverage repair, the reference-to-mesh half of the Hausdorff distance:
 /// while the mesh's sampled Hausdorff distance to `reference`
 /// (hausdorff_ratio times the diagonal) is above `tolerance` and set by a

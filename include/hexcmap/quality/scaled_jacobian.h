@@ -37,6 +37,9 @@ using Hex_points = std::array<Point3, 8>;
 double scaled_jacobian_corners(const Hex_points& p);
 /// min over the 8 corner values and the centre value (Verdict, VTK).
 double scaled_jacobian(const Hex_points& p);
+/// The 9 values scaled_jacobian takes the minimum of: corners 0..7, then
+/// the centre; degenerate_value where a needed vector vanishes.
+std::array<double, 9> scaled_jacobian_values(const Hex_points& p);
 /// true when some needed edge or axis has zero length.
 bool is_degenerate(const Hex_points& p);
 
