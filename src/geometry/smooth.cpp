@@ -43,6 +43,26 @@ std::vector<std::vector<std::uint32_t>> hexes_at_vertices(const Hex_mesh& mesh) 
   return at;
 }
 
+/// p moved onto what a vertex of role `role` slides on (unchanged for an
+/// interior vertex; a corner is never moved by the callers).
+Point3 onto_role(Vertex_role role, const Point3& p, const Boundary_surface& surface, const Feature_curves& curves) {
+  if (role == Vertex_role::surface) return surface.closest_point(p);
+  if (role == Vertex_role::curve) return curves.closest_point(p);
+  return p;
+}
+
+/// Mean length of the edges at vertex v in `hexes` (each counted once per hex).
+double mean_edge_at(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, std::uint32_t v) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto h : hexes)
+    for (const auto& e : hex_edges) {
+      const auto a = mesh.hexes[h][e[0]], b = mesh.hexes[h][e[1]];
+      if (a == v || b == v) sum += distance(mesh.points[a], mesh.points[b]), ++n;
+    }
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
 /// Soft minimum (log-sum-exp) of the 9 values of each of `hexes`.
 double soft_min(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, double k) {
   double m = 1.0;
@@ -58,6 +78,37 @@ double soft_min(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, d
   return m - std::log(sum) / k;
 }
 
+/// The unit direction in which vertex v's move raises the soft minimum of
+/// its hexes (central differences at 1e-4 of `edge`), within its tangent
+/// plane (surface) or line (curve); zero where there is none.
+Point3 ascent_direction(Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, std::uint32_t v, double edge,
+                        Vertex_role role, const Boundary_surface& surface, const Feature_curves& curves,
+                        double softness) {
+  const Point3 old = mesh.points[v];
+  Point3 g{0, 0, 0};
+  const double delta = 1e-4 * edge;
+  for (int k = 0; k < 3; ++k) {
+    mesh.points[v][k] = old[k] + delta;
+    const double up = soft_min(mesh, hexes, softness);
+    mesh.points[v][k] = old[k] - delta;
+    const double down = soft_min(mesh, hexes, softness);
+    mesh.points[v][k] = old[k];
+    g[k] = (up - down) / (2 * delta);
+  }
+  if (role == Vertex_role::surface) {
+    Point3 normal;
+    surface.closest_point(old, normal);
+    const double n = dot(g, normal);
+    for (int k = 0; k < 3; ++k) g[k] -= n * normal[k];
+  } else if (role == Vertex_role::curve) {
+    Point3 tangent;
+    curves.closest_point(old, tangent);
+    const double t = dot(g, tangent);
+    for (int k = 0; k < 3; ++k) g[k] = t * tangent[k];
+  }
+  return unit(g);
+}
+
 }  // namespace
 
 Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
@@ -65,11 +116,6 @@ Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const F
   Smoothing_report r;
   r.before = summarize_quality(mesh);
   const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(mesh);
-  const auto project = [&](std::uint32_t v, const Point3& p) {
-    if (role[v] == Vertex_role::surface) return surface.closest_point(p);
-    if (role[v] == Vertex_role::curve) return curves.closest_point(p);
-    return p;
-  };
   double last_min = -2;
   int stalled = 0;
   for (; r.passes < o.sweeps; ++r.passes) {
@@ -92,37 +138,8 @@ Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const F
     for (const auto& [w, v] : active) {
       const Point3 old = mesh.points[v];
       const auto& hexes = hexes_at[v];
-      double edge = 0;
-      std::size_t edges = 0;
-      for (const auto h : hexes)
-        for (const auto& e : hex_edges) {
-          const auto a = mesh.hexes[h][e[0]], b = mesh.hexes[h][e[1]];
-          if (a == v || b == v) edge += distance(mesh.points[a], mesh.points[b]), ++edges;
-        }
-      edge /= static_cast<double>(edges);
-      // The soft minimum's gradient by central differences.
-      Point3 g{0, 0, 0};
-      const double delta = 1e-4 * edge;
-      for (int k = 0; k < 3; ++k) {
-        mesh.points[v][k] = old[k] + delta;
-        const double up = soft_min(mesh, hexes, o.softness);
-        mesh.points[v][k] = old[k] - delta;
-        const double down = soft_min(mesh, hexes, o.softness);
-        mesh.points[v][k] = old[k];
-        g[k] = (up - down) / (2 * delta);
-      }
-      if (role[v] == Vertex_role::surface) {
-        Point3 normal;
-        surface.closest_point(old, normal);
-        const double n = dot(g, normal);
-        for (int k = 0; k < 3; ++k) g[k] -= n * normal[k];
-      } else if (role[v] == Vertex_role::curve) {
-        Point3 tangent;
-        curves.closest_point(old, tangent);
-        const double t = dot(g, tangent);
-        for (int k = 0; k < 3; ++k) g[k] = t * tangent[k];
-      }
-      g = unit(g);
+      const double edge = mean_edge_at(mesh, hexes, v);
+      const Point3 g = ascent_direction(mesh, hexes, v, edge, role[v], surface, curves, o.softness);
       if (dot(g, g) == 0) continue;
       const Local_quality q_old = local_quality(mesh, hexes);
       Local_quality best = q_old;
@@ -130,7 +147,7 @@ Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const F
       for (const double t : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
         Point3 p = old;
         for (int k = 0; k < 3; ++k) p[k] += t * edge * g[k];
-        mesh.points[v] = project(v, p);
+        mesh.points[v] = onto_role(role[v], p, surface, curves);
         const Local_quality q = local_quality(mesh, hexes);
         if (q.better_than(best)) best = q, best_p = mesh.points[v];
       }
@@ -189,9 +206,8 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
             }
       Local_quality best = q_old;
       Point3 best_p = old;
-      for (Point3 p : trials) {
-        if (role[v] == Vertex_role::surface) p = surface.closest_point(p);
-        if (role[v] == Vertex_role::curve) p = curves.closest_point(p);
+      for (const Point3& trial : trials) {
+        const Point3 p = onto_role(role[v], trial, surface, curves);
         mesh.points[v] = p;
         const Local_quality q = local_quality(mesh, hexes_at[v]);
         if (q.better_than(best)) best = q, best_p = p;
