@@ -438,7 +438,8 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
     const Split_vertices split = refine_to_target(h, ref->edge_lengths, target, o.min_stretch, splits);
     if (splits > 0) {
       Hex_mesh refined = export_hex_mesh(h);
-      const Geometry_score g = restore_geometry(*ref, vertex_tags(h).origin, split, o, refined);
+      std::vector<std::uint32_t> refined_origin = vertex_tags(h).origin;
+      const Geometry_score g = restore_geometry(*ref, refined_origin, split, o, refined);
       const bool kept = g.better_than(*run.result);
       stage(o, "refinement: " + std::to_string(splits) + " sheets split, " + std::to_string(refined.hexes.size()) +
                    " hexes, scaled Jacobian " + short_number(g.quality.min) + " / " + short_number(g.quality.mean) + ", " +
@@ -448,7 +449,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
         run.output = std::move(refined);
         run.result = g;
         run.sheets_split = splits;
-        origin = vertex_tags(h).origin;
+        origin = std::move(refined_origin);
         split_kept = split;
       }
     }

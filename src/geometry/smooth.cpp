@@ -51,6 +51,26 @@ Point3 onto_role(Vertex_role role, const Point3& p, const Boundary_surface& surf
   return p;
 }
 
+/// Vertex v of `mesh` moved to the best of `trials`, each first moved onto
+/// what its role slides on (onto_role), by Local_quality::better_than on
+/// `hexes` (v's hexes); it stays where it is when none beats that.
+/// Returns whether it moved.
+bool move_to_best_trial(Hex_mesh& mesh, std::uint32_t v, const std::vector<std::uint32_t>& hexes,
+                        const std::vector<Point3>& trials, Vertex_role role, const Boundary_surface& surface,
+                        const Feature_curves& curves) {
+  const Point3 old = mesh.points[v];
+  Local_quality best = local_quality(mesh, hexes);
+  Point3 best_p = old;
+  for (const Point3& trial : trials) {
+    const Point3 p = onto_role(role, trial, surface, curves);
+    mesh.points[v] = p;
+    const Local_quality q = local_quality(mesh, hexes);
+    if (q.better_than(best)) best = q, best_p = p;
+  }
+  mesh.points[v] = best_p;
+  return best_p != old;
+}
+
 /// Mean length of the edges at vertex v in `hexes` (each counted once per hex).
 double mean_edge_at(const Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes, std::uint32_t v) {
   double sum = 0;
@@ -141,18 +161,13 @@ Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const F
       const double edge = mean_edge_at(mesh, hexes, v);
       const Point3 g = ascent_direction(mesh, hexes, v, edge, role[v], surface, curves, o.softness);
       if (dot(g, g) == 0) continue;
-      const Local_quality q_old = local_quality(mesh, hexes);
-      Local_quality best = q_old;
-      Point3 best_p = old;
+      std::vector<Point3> trials;
       for (const double t : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
         Point3 p = old;
         for (int k = 0; k < 3; ++k) p[k] += t * edge * g[k];
-        mesh.points[v] = onto_role(role[v], p, surface, curves);
-        const Local_quality q = local_quality(mesh, hexes);
-        if (q.better_than(best)) best = q, best_p = mesh.points[v];
+        trials.push_back(p);
       }
-      mesh.points[v] = best_p;
-      if (best_p != old) ++moves;
+      moves += move_to_best_trial(mesh, v, hexes, trials, role[v], surface, curves);
     }
     r.moves += moves;
     if (moves == 0) break;
@@ -204,16 +219,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
               p[k] += sgn * h * edge;
               trials.push_back(p);
             }
-      Local_quality best = q_old;
-      Point3 best_p = old;
-      for (const Point3& trial : trials) {
-        const Point3 p = onto_role(role[v], trial, surface, curves);
-        mesh.points[v] = p;
-        const Local_quality q = local_quality(mesh, hexes_at[v]);
-        if (q.better_than(best)) best = q, best_p = p;
-      }
-      mesh.points[v] = best_p;
-      if (best_p != old) ++moves;
+      moves += move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves);
     }
     r.moves += moves;
     if (moves == 0) break;

@@ -334,8 +334,11 @@ TEST_F(Cli, AlignNoPolishSkipsStepSevenAndSaysSo) {
     t << in.rdbuf();
     return t.str();
   };
-  if (!a["polished"].get<bool>()) EXPECT_EQ(slurp("with.mesh"), slurp("without.mesh"));
-  else EXPECT_GT(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
+  if (!a["polished"].get<bool>()) {
+    EXPECT_EQ(slurp("with.mesh"), slurp("without.mesh"));
+  } else {
+    EXPECT_GT(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
+  }
 }
 
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {

@@ -67,15 +67,18 @@ TEST(Polish, LiftsTheMinimumAndKeepsTheBoundary) {
   const Quality_summary before = summarize_quality(m);
   ASSERT_EQ(before.inverted, 0u);
   ASSERT_LT(before.min, 0.5);
-  const std::vector<double> sj_before = scaled_jacobians(m);
   const Smoothing_report r = polish(m, surface, curves, features.role);
   EXPECT_EQ(r.before.min, before.min);
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_GT(r.after.min, before.min + 0.2);
   EXPECT_GT(r.moves, 0u);
   for (std::uint32_t v = 0; v < m.points.size(); ++v) {
-    if (features.role[v] == Vertex_role::corner) EXPECT_EQ(m.points[v], reference.points[v]);
-    if (features.role[v] != Vertex_role::interior) EXPECT_NEAR(surface.distance(m.points[v]), 0.0, 1e-12);
+    if (features.role[v] == Vertex_role::corner) {
+      EXPECT_EQ(m.points[v], reference.points[v]);
+    }
+    if (features.role[v] != Vertex_role::interior) {
+      EXPECT_NEAR(surface.distance(m.points[v]), 0.0, 1e-12);
+    }
   }
   EXPECT_NEAR(hausdorff_ratio(m, reference), 0.0, 1e-9);
 }

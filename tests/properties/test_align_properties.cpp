@@ -18,6 +18,18 @@
 namespace hexcmap {
 namespace {
 
+/// The offset pillow pair of width 1 (each case costs up to 4 geometry
+/// steps), offset k in 1..2 and height 2k + 1..2 (h > 2k: the greedy order
+/// aligns it), under a random rigid motion and relabeling.
+Hex_mesh moved_narrow_pair() {
+  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
+  Hex_mesh m = generate::offset_pillow_pair(1, h, k);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(m, rng);
+  generate::random_relabeling(m, rng);
+  return m;
+}
+
 RC_GTEST_PROP(AlignProperties, OutputAlwaysPassesItsChecks, ()) {
   Hex_mesh m;
   switch (*rc::gen::inRange(0, 3)) {
@@ -80,11 +92,7 @@ RC_GTEST_PROP(AlignProperties, RemovalsBelowTheSjFloorAreRolledBack, ()) {
   // from its arrays).  Above every removal's result (0.99) nothing is kept;
   // whenever nothing is kept the output is the input, array for array, and
   // whatever is kept meets the floor.
-  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
-  Hex_mesh m = generate::offset_pillow_pair(1, h, k);  // w = 1: each case costs up to 4 geometry steps
-  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-  generate::random_rigid_transform(m, rng);
-  generate::random_relabeling(m, rng);
+  const Hex_mesh m = moved_narrow_pair();
   Align_options o;
   o.removal_sj_floor = *rc::gen::element(0.3, 0.5, 0.99);
   Hex_mesh out;
@@ -110,11 +118,7 @@ RC_GTEST_PROP(AlignProperties, StretchedRetriesKeepEveryInvariant, ()) {
   // is kept, either way, keeps the singularity structure and the floor; a
   // removal kept on its retry is counted and said; where none is, the run
   // is the run without retries, array for array.
-  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
-  Hex_mesh m = generate::offset_pillow_pair(1, h, k);
-  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-  generate::random_rigid_transform(m, rng);
-  generate::random_relabeling(m, rng);
+  const Hex_mesh m = moved_narrow_pair();
   Align_options o;
   o.removal_sj_floor = *rc::gen::element(0.3, 0.5);
   o.refine = false;  // the floor is then checked on the result itself
@@ -142,11 +146,7 @@ RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   // raises the scaled Jacobian minimum, inverts nothing and keeps the
   // Hausdorff ratio within the larger of the run's and the target; where
   // it is not kept the output is the run's without it, array for array.
-  const int k = *rc::gen::inRange(1, 3), h = 2 * k + *rc::gen::inRange(1, 3);
-  Hex_mesh m = generate::offset_pillow_pair(1, h, k);
-  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-  generate::random_rigid_transform(m, rng);
-  generate::random_relabeling(m, rng);
+  const Hex_mesh m = moved_narrow_pair();
   Align_options o;
   o.max_removals = *rc::gen::inRange<std::size_t>(1, 3);
   o.check_each_removal = *rc::gen::arbitrary<bool>();
