@@ -193,10 +193,15 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
     std::sort(n.begin(), n.end());
     n.erase(std::unique(n.begin(), n.end()), n.end());
   }
+  // A vertex's trials and their scores depend only on the points of its
+  // hexes: where none of them moved since its last visit, the visit would
+  // find what it found then (no move), so it is skipped.
+  std::vector<char> stale(nv, 1);
   for (; r.passes < o.passes; ++r.passes) {
     std::size_t moves = 0;
     for (std::uint32_t v = 0; v < nv; ++v) {
-      if (role[v] == Vertex_role::corner || neighbours[v].empty()) continue;
+      if (role[v] == Vertex_role::corner || neighbours[v].empty() || !stale[v]) continue;
+      stale[v] = 0;
       const Point3 old = mesh.points[v];
       Point3 avg{0, 0, 0};
       double edge = 0;
@@ -219,7 +224,11 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
               p[k] += sgn * h * edge;
               trials.push_back(p);
             }
-      moves += move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves);
+      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves)) {
+        ++moves;
+        for (const auto h : hexes_at[v])
+          for (const auto w : mesh.hexes[h]) stale[w] = 1;
+      }
     }
     r.moves += moves;
     if (moves == 0) break;
