@@ -56,6 +56,8 @@ struct Problem {
   std::vector<std::int64_t> slot;   // vertex -> variable index or -1
   std::vector<Slide> slides;
   std::vector<Attractor> attractors;
+  /// The hexes with a free vertex: the others' energy is constant.
+  std::vector<std::uint32_t> active;
   double eps = 1;
   static constexpr double theta = 0.5;
 
@@ -93,7 +95,7 @@ struct Problem {
     auto position = [&](std::uint32_t v, int k) {
       return slot[v] >= 0 ? x[3 * slot[v] + k] : mesh.points[v][k];
     };
-    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+    for (const std::uint32_t h : active) {
       const auto& hv = mesh.hexes[h];
       const double s = scale[h];
       for (int i = 0; i < 8; ++i) {
@@ -212,7 +214,7 @@ std::size_t inverted_corners(const Hex_mesh& mesh) {
 Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o) {
   Untangle_report r;
   r.inverted_corners_before = inverted_corners(mesh);
-  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1), {}, {}};
+  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1), {}, {}, {}};
   const bool sliding = o.surface && o.curves && o.role;
   const auto slides = [&](std::size_t v) {
     if (!sliding || fixed[v]) return false;
@@ -237,6 +239,9 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
     }
     p.scale.push_back(std::max(sum / 12, 1e-12));
   }
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h)
+    if (std::any_of(mesh.hexes[h].begin(), mesh.hexes[h].end(), [&](std::uint32_t v) { return p.slot[v] >= 0; }))
+      p.active.push_back(h);
   std::vector<double> x(3 * free), g(3 * free);
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
     if (p.slot[v] >= 0)

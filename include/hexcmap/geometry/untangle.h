@@ -8,8 +8,10 @@
 //   E = sum over corners of (1 - theta) tr(J^T J) / chi^(2/3) + theta (D^2 + 1) / chi,
 // theta = 1/2, finite for inverted corners.  Outer iterations lower e as the
 // smallest D rises; each inner minimisation is L-BFGS over the free
-// vertices.  Fixed vertices do not move; boundary vertices either are fixed
-// or slide on the reference boundary (Untangle_options).
+// vertices; the energy and its smallest D are those of the hexes with a free
+// vertex (the others do not change).  Fixed vertices do not move; boundary
+// vertices either are fixed or slide on the reference boundary
+// (Untangle_options).
 #pragma once
 
 #include <vector>
