@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
@@ -187,13 +188,23 @@ std::vector<Vertex_role> geometry_roles(const Reference& ref, const Hex_mesh& ou
 /// still inverted, untangle again with the boundary held, then sliding,
 /// smoothing after each; where the result is untangled but still misses
 /// `hausdorff_target`, coverage repair (cover_reference) on a copy, kept if
-/// it scores better.  Returns the score of the result left in `out`.
+/// it scores better.  With `movable`, only its vertices move (the others
+/// are held by every stage).  Returns the score of the result left in `out`.
 Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uint32_t>& origin,
-                                const Split_vertices& split, const Align_options& o, Hex_mesh& out) {
+                                const Split_vertices& split, const Align_options& o, Hex_mesh& out,
+                                const std::vector<char>* movable = nullptr) {
   const Boundary_surface& surface = ref.surface;
   const Feature_curves& curves = ref.curves;
   const std::vector<Vertex_role> role = geometry_roles(ref, out, origin, split);
+  // Outside `movable`, vertices stay: held by the untangler, corners to
+  // smoothing and coverage repair.
+  std::vector<char> outside(role.size(), 0);
+  std::vector<Vertex_role> moving_role = role;
+  if (movable)
+    for (std::size_t v = 0; v < role.size(); ++v)
+      if (!(*movable)[v]) outside[v] = 1, moving_role[v] = Vertex_role::corner;
   for (std::size_t v = 0; v < role.size(); ++v) {
+    if (outside[v]) continue;
     if (role[v] == Vertex_role::corner) out.points[v] = ref.mesh.points[origin[v]];
     if (role[v] == Vertex_role::curve) out.points[v] = curves.closest_point(out.points[v]);
     if (role[v] == Vertex_role::surface) out.points[v] = surface.closest_point(out.points[v]);
@@ -204,9 +215,9 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   sliding.role = &role;
   sliding.sliding_weight = 1000;
   sliding.hex_scale = reference_scales(ref.edge_lengths, out, origin);
-  const std::vector<char> none(role.size(), 0);
+  const std::vector<char>& none = outside;
   std::vector<char> boundary(role.size(), 0);
-  for (std::size_t v = 0; v < role.size(); ++v) boundary[v] = role[v] != Vertex_role::interior;
+  for (std::size_t v = 0; v < role.size(); ++v) boundary[v] = role[v] != Vertex_role::interior || outside[v];
 
   struct Trial {
     Hex_mesh mesh;
@@ -219,11 +230,11 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
     Trial t{out, {}};
     sliding.coverage_weight = coverage;
     untangle(t.mesh, none, sliding);
-    std::size_t inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+    std::size_t inverted = smooth(t.mesh, surface, curves, moving_role).after.inverted;
     sliding.coverage_weight = 0;
     for (int round = 0; round < 2 && inverted > 0; ++round) {
       untangle(t.mesh, round == 0 ? boundary : none, sliding);
-      inverted = smooth(t.mesh, surface, curves, role).after.inverted;
+      inverted = smooth(t.mesh, surface, curves, moving_role).after.inverted;
     }
     t.score = score(t.mesh, ref, o);
     trials.push_back(std::move(t));
@@ -231,7 +242,7 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   Trial& best = trials.size() > 1 && trials[1].score.better_than(trials[0].score) ? trials[1] : trials[0];
   if (best.score.quality.inverted == 0 && best.score.hausdorff > o.hausdorff_target) {
     Trial repaired{best.mesh, {}};
-    if (cover_reference(repaired.mesh, surface, role, o.hausdorff_target * surface.diagonal(), o.sj_min_target) > 0) {
+    if (cover_reference(repaired.mesh, surface, moving_role, o.hausdorff_target * surface.diagonal(), o.sj_min_target) > 0) {
       repaired.score = score(repaired.mesh, ref, o);
       if (repaired.score.better_than(best.score)) best = std::move(repaired);
     }
@@ -273,6 +284,41 @@ void set_points(Hex_map& h, const Hex_mesh& mesh) {
   }
 }
 
+/// The vertices of `now` within `rings` rings of hexes of a hex that is not
+/// a hex of `before` (its 8 points, as a set, are not those of one): the
+/// region a removal changed, and around it.
+std::vector<char> changed_region(const Hex_mesh& before, const Hex_mesh& now, int rings) {
+  const auto key = [](const Hex_mesh& m, const Hex_vertices& hv) {
+    std::array<Point3, 8> p;
+    for (int i = 0; i < 8; ++i) p[i] = m.points[hv[i]];
+    std::sort(p.begin(), p.end());
+    std::size_t k = 0;
+    for (const Point3& x : p)
+      for (const double c : x) k = k * 1000003u ^ std::hash<double>{}(c);
+    return k;
+  };
+  std::unordered_set<std::size_t> old_hexes;
+  for (const auto& hv : before.hexes) old_hexes.insert(key(before, hv));
+  std::vector<char> in(now.points.size(), 0);
+  std::vector<std::vector<std::uint32_t>> hexes_at(now.points.size());
+  for (std::uint32_t h = 0; h < now.hexes.size(); ++h)
+    for (const auto v : now.hexes[h]) hexes_at[v].push_back(h);
+  std::vector<std::uint32_t> front;
+  for (const auto& hv : now.hexes)
+    if (!old_hexes.count(key(now, hv)))
+      for (const auto v : hv)
+        if (!in[v]) in[v] = 1, front.push_back(v);
+  for (int r = 0; r < rings; ++r) {
+    std::vector<std::uint32_t> next;
+    for (const auto v : front)
+      for (const auto h : hexes_at[v])
+        for (const auto w : now.hexes[h])
+          if (!in[w]) in[w] = 1, next.push_back(w);
+    front = std::move(next);
+  }
+  return in;
+}
+
 /// Step 2 in the greedy order with the geometry step after each removal
 /// (align.h, step 2'): a removal is kept when step 3 leaves no hex inverted
 /// and the scaled Jacobian minimum at or above removal_sj_floor (its
@@ -295,11 +341,15 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
              short_number(o.removal_sj_floor);
     return "";
   };
-  // Step 3 on the map as it is, into `out`, timed.
-  const auto geometry = [&](Hex_mesh& out) {
+  // Step 3 on the map as it is, into `out`, timed; on the region the
+  // removal changed from `before` (the mesh before it).
+  const auto geometry = [&](Hex_mesh& out, const Hex_mesh& before) {
     out = export_hex_mesh(h);
     const auto t = Clock::now();
-    const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}}, o, out);
+    const std::vector<char> region = o.geometry_rings >= 0 ? changed_region(before, out, o.geometry_rings)
+                                                           : std::vector<char>{};
+    const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}},
+                                              o, out, o.geometry_rings >= 0 ? &region : nullptr);
     geometry_seconds += since(t);
     return g;
   };
@@ -320,7 +370,7 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     const std::string name = "removal " + std::to_string(trace.steps.size() + 1);
     stage(o, "geometry after " + name);
     Hex_mesh out;
-    Geometry_score g = geometry(out);
+    Geometry_score g = geometry(out, before);
     std::string why = failure(g);
     if (!why.empty() && o.retry_stretched) {
       // The same candidate again, from the map as it was, with the
@@ -330,7 +380,7 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
       Removal_trace again = remove_candidates(h, 1, o.alpha, {}, rejected, Merge_placement::stretched);
       if (!again.steps.empty() && again.steps.back().candidate == one.steps.back().candidate) {
         Hex_mesh stretched;
-        const Geometry_score g2 = geometry(stretched);
+        const Geometry_score g2 = geometry(stretched, before);
         const std::string why2 = failure(g2);
         if (why2.empty()) {
           one = std::move(again);

@@ -390,6 +390,10 @@ int main(int argc, char** argv) {
   align_cmd->add_flag("--retry-stretched", align_options.retry_stretched,
                       "greedy: before rolling a removal back, do it again with the stretched placement (the blocks "
                       "beside the sheet fill its layers) and keep it if the geometry step then passes");
+  align_cmd->add_option("--geometry-rings", align_options.geometry_rings,
+                        "greedy: the geometry step after a removal moves only the vertices within N rings of hexes "
+                        "of the hexes it changed (default 12; -1: every vertex)")
+      ->check(CLI::Range(-1, 1000000));
   align_cmd->add_option("--target-hexes", align_options.target_hexes,
                         "hex count the refinement aims at when it runs (default: the input's)");
   align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
@@ -445,7 +449,8 @@ int main(int argc, char** argv) {
     };
     if (*align_cmd) {
       for (const auto& [given, flag] : {std::pair{align_options.removal_sj_floor > 0, "--removal-sj-floor"},
-                                         std::pair{align_options.retry_stretched, "--retry-stretched"}})
+                                         std::pair{align_options.retry_stretched, "--retry-stretched"},
+                                         std::pair{align_cmd->count("--geometry-rings") > 0, "--geometry-rings"}})
         if (given && (order == "search" || geometry_once || no_optimize)) {
           std::cerr << "hexcmap: " << flag
                     << " applies to the greedy order with the geometry step after each removal; not with "

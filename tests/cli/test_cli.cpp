@@ -287,6 +287,8 @@ TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
   EXPECT_EQ(nlohmann::json::parse(d.out)["rolled_back"], 0);
   // The floor belongs to the greedy loop with the geometry after each removal.
   expect_greedy_loop_only("--removal-sj-floor 0.5", "--removal-sj-floor", "pair.mesh");
+  // So does the region the geometry step moves.
+  expect_greedy_loop_only("--geometry-rings 3", "--geometry-rings", "pair.mesh");
 }
 
 TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {

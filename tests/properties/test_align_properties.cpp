@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 #include "hexcmap/align/align.h"
 #include "hexcmap/cmap/build.h"
@@ -28,6 +29,38 @@ Hex_mesh moved_narrow_pair() {
   generate::random_rigid_transform(m, rng);
   generate::random_relabeling(m, rng);
   return m;
+}
+
+/// The vertices of `now` within `rings` rings of hexes of a hex of `now`
+/// whose 8 points (as a set) are not those of a hex of `before`.
+std::vector<char> within_rings_of_new_hexes(const Hex_mesh& before, const Hex_mesh& now, int rings) {
+  const auto points = [](const Hex_mesh& m, const Hex_vertices& hv) {
+    std::array<Point3, 8> p;
+    for (int i = 0; i < 8; ++i) p[i] = m.points[hv[i]];
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  std::set<std::array<Point3, 8>> old;
+  for (const auto& hv : before.hexes) old.insert(points(before, hv));
+  std::vector<char> in(now.points.size(), 0);
+  for (const auto& hv : now.hexes)
+    if (!old.count(points(now, hv)))
+      for (const auto v : hv) in[v] = 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<char> next = in;
+    for (const auto& hv : now.hexes)
+      if (std::any_of(hv.begin(), hv.end(), [&](std::uint32_t v) { return in[v]; }))
+        for (const auto v : hv) next[v] = 1;
+    in = std::move(next);
+  }
+  return in;
+}
+
+/// Vertices outside `region` whose point differs between a and b.
+std::size_t moved_outside(const Hex_mesh& a, const Hex_mesh& b, const std::vector<char>& region) {
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < region.size(); ++v) n += !region[v] && a.points[v] != b.points[v];
+  return n;
 }
 
 RC_GTEST_PROP(AlignProperties, OutputAlwaysPassesItsChecks, ()) {
@@ -171,6 +204,55 @@ RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   } else {
     RC_ASSERT(out.points == plain_out.points);
   }
+}
+
+RC_GTEST_PROP(AlignProperties, TheGeometryStepMovesOnlyTheRegionTheRemovalChanged, ()) {
+  // Align_options::geometry_rings: after one removal, the vertices farther
+  // than that many rings of hexes from every hex the collapse changed keep
+  // the points the collapse left them at; the removal and the hexes are
+  // those of the run without the geometry step.
+  const Hex_mesh m = moved_narrow_pair();
+  Align_options o;
+  o.max_removals = 1;
+  o.refine = false;
+  o.polish = false;
+  o.geometry_rings = *rc::gen::inRange(0, 3);
+  Align_options raw = o;
+  raw.optimize = false;
+  Hex_mesh collapsed, out;
+  const Align_report c = align(m, collapsed, raw);
+  const Align_report r = align(m, out, o);
+  RC_PRE(r.candidates_removed == 1u);
+  RC_ASSERT(c.candidates_removed == 1u);
+  RC_ASSERT(out.hexes == collapsed.hexes);
+  RC_ASSERT(r.singularity_preserved);
+  RC_ASSERT(r.sj_after.inverted == 0u);
+  const std::vector<char> region = within_rings_of_new_hexes(m, collapsed, o.geometry_rings);
+  RC_ASSERT(moved_outside(out, collapsed, region) == 0u);
+  RC_TAG(std::count(region.begin(), region.end(), 1) < static_cast<long>(region.size()) ? "some vertices held"
+                                                                                      : "every vertex free");
+}
+
+TEST(Align, TheGeometryStepMovesEveryVertexWithNegativeRings) {
+  // The same pair with geometry_rings -1 moves vertices outside the region
+  // of 0 rings, which with 0 rings stay: the region is what holds them.
+  const Hex_mesh m = generate::offset_pillow_pair(2, 7, 2);
+  Align_options o;
+  o.max_removals = 1;
+  o.refine = false;
+  o.polish = false;
+  Align_options raw = o;
+  raw.optimize = false;
+  Hex_mesh collapsed, held, free;
+  ASSERT_EQ(align(m, collapsed, raw).candidates_removed, 1u);
+  o.geometry_rings = 0;
+  ASSERT_EQ(align(m, held, o).candidates_removed, 1u);
+  o.geometry_rings = -1;
+  ASSERT_EQ(align(m, free, o).candidates_removed, 1u);
+  const std::vector<char> region = within_rings_of_new_hexes(m, collapsed, 0);
+  EXPECT_LT(std::count(region.begin(), region.end(), 1), static_cast<long>(region.size()));
+  EXPECT_EQ(moved_outside(held, collapsed, region), 0u);
+  EXPECT_GT(moved_outside(free, collapsed, region), 0u);
 }
 
 TEST(Align, GeometryAfterEachRemovalKeepsTheRemovalsItUntangles) {

@@ -10,7 +10,8 @@
 //  2. removals: greedy (remove_candidates) or the beam search
 //     (search_removals), at most `max_removals` (the paper's p);
 //  2'. greedy with `check_each_removal` (the default): one removal at a
-//     time, step 3 after each, the next removal from its positions; a
+//     time, step 3 after each on the region it changed (geometry_rings),
+//     the next removal from its positions; a
 //     removal after which step 3 leaves hexes inverted (or the scaled
 //     Jacobian minimum below removal_sj_floor) is rolled back (the map
 //     rebuilt as it was) and its candidate skipped (remove_candidates'
@@ -80,6 +81,11 @@ struct Align_options {
   /// Jacobian minimum below this floor (0: only when it leaves a hex
   /// inverted, i.e. at or below 0).  Greedy with check_each_removal only.
   double removal_sj_floor = 0;
+  /// Step 2': the geometry step after a removal moves only the vertices
+  /// within this many rings of hexes of the hexes the removal changed (those
+  /// whose 8 points are not those of a hex before it); the others stay where
+  /// the previous step left them.  Negative: every vertex moves.
+  int geometry_rings = 12;
   /// Step 2': before rolling a removal back, do it again from the map as
   /// it was with the stretched placement (collapse.h, Merge_placement) and
   /// run step 3 again; kept if that passes (Align_report::kept_stretched).
