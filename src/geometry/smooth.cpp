@@ -53,13 +53,13 @@ Point3 onto_role(Vertex_role role, const Point3& p, const Boundary_surface& surf
 
 /// Vertex v of `mesh` moved to the best of `trials`, each first moved onto
 /// what its role slides on (onto_role), by Local_quality::better_than on
-/// `hexes` (v's hexes); it stays where it is when none beats that.
-/// Returns whether it moved.
+/// `hexes` (v's hexes, of quality `current` where v is); it stays where it
+/// is when none beats that.  Returns whether it moved.
 bool move_to_best_trial(Hex_mesh& mesh, std::uint32_t v, const std::vector<std::uint32_t>& hexes,
                         const std::vector<Point3>& trials, Vertex_role role, const Boundary_surface& surface,
-                        const Feature_curves& curves) {
+                        const Feature_curves& curves, const Local_quality& current) {
   const Point3 old = mesh.points[v];
-  Local_quality best = local_quality(mesh, hexes);
+  Local_quality best = current;
   Point3 best_p = old;
   for (const Point3& trial : trials) {
     const Point3 p = onto_role(role, trial, surface, curves);
@@ -167,7 +167,7 @@ Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const F
         for (int k = 0; k < 3; ++k) p[k] += t * edge * g[k];
         trials.push_back(p);
       }
-      moves += move_to_best_trial(mesh, v, hexes, trials, role[v], surface, curves);
+      moves += move_to_best_trial(mesh, v, hexes, trials, role[v], surface, curves, local_quality(mesh, hexes));
     }
     r.moves += moves;
     if (moves == 0) break;
@@ -224,7 +224,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
               p[k] += sgn * h * edge;
               trials.push_back(p);
             }
-      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves)) {
+      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old)) {
         ++moves;
         for (const auto h : hexes_at[v])
           for (const auto w : mesh.hexes[h]) stale[w] = 1;
