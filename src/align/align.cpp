@@ -341,15 +341,15 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
              short_number(o.removal_sj_floor);
     return "";
   };
-  // Step 3 on the map as it is, into `out`, timed; on the region the
-  // removal changed from `before` (the mesh before it).
-  const auto geometry = [&](Hex_mesh& out, const Hex_mesh& before) {
+  // Step 3 on the map as it is, into `out`, timed; with `before` (the mesh
+  // before the removal), on the region the removal changed.
+  const auto geometry = [&](Hex_mesh& out, const Hex_mesh* before) {
     out = export_hex_mesh(h);
     const auto t = Clock::now();
-    const std::vector<char> region = o.geometry_rings >= 0 ? changed_region(before, out, o.geometry_rings)
-                                                           : std::vector<char>{};
+    const bool regional = before && o.geometry_rings >= 0;
+    const std::vector<char> region = regional ? changed_region(*before, out, o.geometry_rings) : std::vector<char>{};
     const Geometry_score g = restore_geometry(ref, vertex_tags(h).origin, Split_vertices{h.number_of_vertices(), {}},
-                                              o, out, o.geometry_rings >= 0 ? &region : nullptr);
+                                              o, out, regional ? &region : nullptr);
     geometry_seconds += since(t);
     return g;
   };
@@ -370,7 +370,7 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     const std::string name = "removal " + std::to_string(trace.steps.size() + 1);
     stage(o, "geometry after " + name);
     Hex_mesh out;
-    Geometry_score g = geometry(out, before);
+    Geometry_score g = geometry(out, &before);
     std::string why = failure(g);
     if (!why.empty() && o.retry_stretched) {
       // The same candidate again, from the map as it was, with the
@@ -380,7 +380,11 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
       Removal_trace again = remove_candidates(h, 1, o.alpha, {}, rejected, Merge_placement::stretched);
       if (!again.steps.empty() && again.steps.back().candidate == one.steps.back().candidate) {
         Hex_mesh stretched;
-        const Geometry_score g2 = geometry(stretched, before);
+        // The whole mesh: the stretched placement moves the blocks beside
+        // the sheet, and on greedy Sculpture-A the regional step left SJ
+        // min 0.097 and Hausdorff 0.0097 where the whole mesh gives 0.124
+        // and 0.0025.
+        const Geometry_score g2 = geometry(stretched, nullptr);
         const std::string why2 = failure(g2);
         if (why2.empty()) {
           one = std::move(again);

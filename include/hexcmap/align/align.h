@@ -84,7 +84,8 @@ struct Align_options {
   /// Step 2': the geometry step after a removal moves only the vertices
   /// within this many rings of hexes of the hexes the removal changed (those
   /// whose 8 points are not those of a hex before it); the others stay where
-  /// the previous step left them.  Negative: every vertex moves.
+  /// the previous step left them.  Negative: every vertex moves.  (The
+  /// retry_stretched retry always restores the whole mesh.)
   int geometry_rings = 12;
   /// Step 2': before rolling a removal back, do it again from the map as
   /// it was with the stretched placement (collapse.h, Merge_placement) and
