@@ -215,7 +215,6 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   sliding.role = &role;
   sliding.sliding_weight = 1000;
   sliding.hex_scale = reference_scales(ref.edge_lengths, out, origin);
-  const std::vector<char>& none = outside;
   std::vector<char> boundary(role.size(), 0);
   for (std::size_t v = 0; v < role.size(); ++v) boundary[v] = role[v] != Vertex_role::interior || outside[v];
 
@@ -229,11 +228,11 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
       break;
     Trial t{out, {}};
     sliding.coverage_weight = coverage;
-    untangle(t.mesh, none, sliding);
+    untangle(t.mesh, outside, sliding);
     std::size_t inverted = smooth(t.mesh, surface, curves, moving_role).after.inverted;
     sliding.coverage_weight = 0;
     for (int round = 0; round < 2 && inverted > 0; ++round) {
-      untangle(t.mesh, round == 0 ? boundary : none, sliding);
+      untangle(t.mesh, round == 0 ? boundary : outside, sliding);
       inverted = smooth(t.mesh, surface, curves, moving_role).after.inverted;
     }
     t.score = score(t.mesh, ref, o);
@@ -286,7 +285,8 @@ void set_points(Hex_map& h, const Hex_mesh& mesh) {
 
 /// The vertices of `now` within `rings` rings of hexes of a hex that is not
 /// a hex of `before` (its 8 points, as a set, are not those of one): the
-/// region a removal changed, and around it.
+/// region a removal changed, and around it.  Hexes are compared by a hash
+/// of their sorted points; a collision could only leave a changed hex out.
 std::vector<char> changed_region(const Hex_mesh& before, const Hex_mesh& now, int rings) {
   const auto key = [](const Hex_mesh& m, const Hex_vertices& hv) {
     std::array<Point3, 8> p;

@@ -195,13 +195,13 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   }
   // A vertex's trials and their scores depend only on the points of its
   // hexes: where none of them moved since its last visit, the visit would
-  // find what it found then (no move), so it is skipped.
-  std::vector<char> stale(nv, 1);
+  // find what it found then (no move), so only the others are visited.
+  std::vector<char> unsettled(nv, 1);
   for (; r.passes < o.passes; ++r.passes) {
     std::size_t moves = 0;
     for (std::uint32_t v = 0; v < nv; ++v) {
-      if (role[v] == Vertex_role::corner || neighbours[v].empty() || !stale[v]) continue;
-      stale[v] = 0;
+      if (role[v] == Vertex_role::corner || neighbours[v].empty() || !unsettled[v]) continue;
+      unsettled[v] = 0;
       const Point3 old = mesh.points[v];
       Point3 avg{0, 0, 0};
       double edge = 0;
@@ -227,7 +227,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
       if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old)) {
         ++moves;
         for (const auto h : hexes_at[v])
-          for (const auto w : mesh.hexes[h]) stale[w] = 1;
+          for (const auto w : mesh.hexes[h]) unsettled[w] = 1;
       }
     }
     r.moves += moves;
