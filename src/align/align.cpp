@@ -300,9 +300,7 @@ std::vector<char> changed_region(const Hex_mesh& before, const Hex_mesh& now, in
   std::unordered_set<std::size_t> old_hexes;
   for (const auto& hv : before.hexes) old_hexes.insert(key(before, hv));
   std::vector<char> in(now.points.size(), 0);
-  std::vector<std::vector<std::uint32_t>> hexes_at(now.points.size());
-  for (std::uint32_t h = 0; h < now.hexes.size(); ++h)
-    for (const auto v : now.hexes[h]) hexes_at[v].push_back(h);
+  const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(now);
   std::vector<std::uint32_t> front;
   for (const auto& hv : now.hexes)
     if (!old_hexes.count(key(now, hv)))

@@ -36,13 +36,6 @@ Local_quality local_quality(const Hex_mesh& mesh, const std::vector<std::uint32_
   return q;
 }
 
-std::vector<std::vector<std::uint32_t>> hexes_at_vertices(const Hex_mesh& mesh) {
-  std::vector<std::vector<std::uint32_t>> at(mesh.points.size());
-  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h)
-    for (const auto v : mesh.hexes[h]) at[v].push_back(h);
-  return at;
-}
-
 /// p moved onto what a vertex of role `role` slides on (unchanged for an
 /// interior vertex; a corner is never moved by the callers).
 Point3 onto_role(Vertex_role role, const Point3& p, const Boundary_surface& surface, const Feature_curves& curves) {

@@ -67,4 +67,12 @@ struct Hex_mesh {
   std::vector<Hex_vertices> hexes;
 };
 
+/// By vertex id, the ids of the hexes that hold the vertex, in increasing order.
+inline std::vector<std::vector<std::uint32_t>> hexes_at_vertices(const Hex_mesh& mesh) {
+  std::vector<std::vector<std::uint32_t>> at(mesh.points.size());
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h)
+    for (const auto v : mesh.hexes[h]) at[v].push_back(h);
+  return at;
+}
+
 }  // namespace hexcmap
