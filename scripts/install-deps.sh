@@ -7,6 +7,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
+  gmsh
   coq
   clang libclang-rt-14-dev
 )

@@ -13,10 +13,12 @@ endif()
 add_executable(test_cmap
   cmap/test_build.cpp
   cmap/test_validity.cpp
+  cmap/test_build_glued.cpp
   singularity/test_singularity.cpp
   quality/test_scaled_jacobian.cpp
   generate/test_generators.cpp
   base_complex/test_base_complex.cpp
+  base_complex/test_base_complex_twisted.cpp
   sheets/test_sheets.cpp
   collapse/test_collapse.cpp
   collapse/test_refine.cpp
@@ -40,14 +42,23 @@ target_link_libraries(test_properties PRIVATE hexcmap::hexcmap rapidcheck rapidc
 gtest_discover_tests(test_properties DISCOVERY_TIMEOUT 60)
 
 # The published meshes (skipped unless HEXCMAP_DATASETS is set).
-add_executable(test_datasets datasets/test_li2012.cpp)
+add_executable(test_datasets datasets/test_li2012.cpp datasets/test_hexalab_archive.cpp)
 target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_datasets DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command-line tool.
-add_executable(test_cli cli/test_cli.cpp)
+add_executable(test_cli cli/test_cli.cpp cli/test_cli_guarantees.cpp)
 target_link_libraries(test_cli PRIVATE hexcmap_io hexcmap_generate nlohmann_json::nlohmann_json
                       GTest::gtest_main hexcmap_warnings)
 target_compile_definitions(test_cli PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_cli>")
 add_dependencies(test_cli hexcmap_cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests on multi-block meshes gmsh generates from tests/gmsh/*.geo
+# at run time (skipped when gmsh is not on PATH).
+add_executable(test_gmsh gmsh/test_gmsh_meshes.cpp)
+target_link_libraries(test_gmsh PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main hexcmap_warnings)
+target_compile_definitions(test_gmsh PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_cli>"
+                           HEXCMAP_GMSH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gmsh")
+add_dependencies(test_gmsh hexcmap_cli)
+gtest_discover_tests(test_gmsh DISCOVERY_TIMEOUT 60)
