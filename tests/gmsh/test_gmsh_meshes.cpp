@@ -234,7 +234,9 @@ TEST_F(Gmsh, OGridAroundAHoleIsOnePeriodicComponentCutTwice) {
   // W = A + 6 T^2 + N: A the cut face's M x L quads, T = 2N, no component
   // outside.
   for (const auto& s : sh["sheets"]) {
-    if (s["candidate"].get<bool>()) EXPECT_EQ(s["W"].get<double>(), M * L + 6.0 * (2 * N) * (2 * N) + 0);
+    if (s["candidate"].get<bool>()) {
+      EXPECT_EQ(s["W"].get<double>(), M * L + 6.0 * (2 * N) * (2 * N) + 0);
+    }
   }
 
   // One removal (-p 1, no refinement): half the ring, 2N hex sheets of M x L
