@@ -330,7 +330,7 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
                                    std::size_t& rolled_back, std::size_t& kept_stretched) {
   if (max_removals == 0) return remove_candidates(h, 0, o.alpha);  // counts only
   Removal_trace trace;
-  std::set<Candidate_key> rejected;
+  std::set<Candidate_key> rejected;  // rolled back, keyed in the map as it is (moved at each removal kept)
   rolled_back = kept_stretched = 0;
   const auto failure = [&](const Geometry_score& score) -> std::string {
     if (score.quality.inverted > 0) return std::to_string(score.quality.inverted) + " hexes left inverted";
@@ -405,6 +405,14 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     set_points(h, out);
     output = std::move(out);
     result = g;
+    // The removal renumbered the hexes: the rejected keys move to the new
+    // ids (else an old key can name another candidate, which would then be
+    // skipped untried, while the rejected one is tried again).
+    const Candidate_key& removed = one.steps.back().candidate;
+    if (before.hexes.size() == h.number_of_hexes() + removed.size())
+      rejected = keys_after_removal(rejected, removed);
+    else
+      rejected.clear();  // not the removal of exactly its key's hexes: the keys cannot be moved
     trace.steps.push_back(std::move(one.steps.back()));
     trace.components_after = one.components_after;
     if (progress) progress(trace.steps.back(), trace.steps.size());

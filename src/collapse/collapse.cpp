@@ -644,6 +644,21 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
   return r;
 }
 
+std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, const Candidate_key& removed) {
+  std::set<Candidate_key> out;
+  for (const Candidate_key& key : keys) {
+    Candidate_key moved;
+    moved.reserve(key.size());
+    for (const std::uint32_t x : key) {
+      const auto below = std::lower_bound(removed.begin(), removed.end(), x);
+      if (below != removed.end() && *below == x) break;  // a removed hex: the key names nothing now
+      moved.push_back(x - static_cast<std::uint32_t>(below - removed.begin()));
+    }
+    if (moved.size() == key.size()) out.insert(std::move(moved));
+  }
+  return out;
+}
+
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,
                                 const Removal_progress& progress, const std::set<Candidate_key>& skip,
                                 Merge_placement placement) {

@@ -114,6 +114,15 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
 /// in the map as it was.
 using Candidate_key = std::vector<std::uint32_t>;
 
+/// `keys` (in the map before a removal) in the map after the removal of the
+/// candidate `removed` (its key before it): a collapse renumbers the
+/// surviving hexes in the order of their old ids, so hex x becomes x minus
+/// the removed ids below it.  A key is not valid across a removal without
+/// this: the same ids then name other hexes, possibly another candidate.
+/// Keys that share a hex with `removed` are dropped (those hexes are gone).
+/// \pre the removal took exactly the hexes of `removed`
+std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, const Candidate_key& removed);
+
 /// One step of the greedy loop (§4.1) as recorded by `remove_candidates`.
 struct Removal_step {
   std::size_t width = 0, hexes_after = 0, components_after = 0;
