@@ -8,6 +8,7 @@
 #include "hexcmap/cmap/local_hex.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/hex_index.h"
+#include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 
@@ -368,13 +369,16 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
       }
       Idx x = f0;
       for (int step = 0; step < period; ++step) {
-        if (step == 0 || step == period / 2) {
+        // A cut whose quad the first one's trace already took is not a
+        // second surface (a tube closed up turned: its steps 0 and L/2 are
+        // one cross-section); cut_surfaces counts the distinct ones.
+        if ((step == 0 || step == period / 2) && !(flags[g.side(g.side_dart(x, positive(axis)))] & cut)) {
           mark_quad(g, flags, g.side_dart(x, positive(axis)), cut, queue);
+          trace_surface(g, flags, queue, cut);
           ++bc.cut_surfaces;
         }
         x = g.neighbour_frame(x, positive(axis));
       }
-      trace_surface(g, flags, queue, cut);
       cut_made = true;
     }
     if (!cut_made) {
@@ -387,30 +391,27 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
     for (int i = 0; i < 8; ++i)
       bc.blocks[b].corner_frames[i] = dart_at_slot(m, h.hex_darts[corners[b][i] / 24], corners[b][i] % 24);
   lap("blocks");
-  // B as a map: block corners are the nodes; blocks glued block face to block face.
-  std::unordered_map<std::uint32_t, std::uint32_t> node_of;
-  Hex_mesh blocks_mesh;
+  // B as a map, glued dart by dart.  B dart 24 b + s stands for the H dart of
+  // slot s in the corner hex of b at s's origin corner (h_dart).  Its beta3
+  // is found through H: the H dart across its quad, turned back to the same
+  // corner (beta3 then beta1), is the H dart of B dart beta1(beta3(24 b + s)).
+  // Nodes are the 0-orbits of that gluing, not mesh vertices: a block may
+  // meet itself (a tube closed up turned, whose two ends are one cut).
+  const std::size_t nb = bc.blocks.size();
+  auto h_dart_index = [&](std::uint32_t x) {
+    const int s = static_cast<int>(x % 24);
+    return index_of(m, dart_at_slot(m, bc.blocks[x / 24].corner_frames[local_hex::origin(s)], s));
+  };
+  std::vector<std::uint32_t> b_dart_of(24 * nh, unassigned);
+  for (std::uint32_t x = 0; x < 24 * nb; ++x) b_dart_of[h_dart_index(x)] = x;
   std::vector<std::uint32_t> side_owner(6 * nh, unassigned);
-  std::vector<std::array<std::vector<Idx>, 6>> sides(bc.blocks.size());
-  for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
-    Hex_vertices nodes;
-    for (int i = 0; i < 8; ++i) {
-      const std::uint32_t v = hex_corners(m, bc.blocks[b].corner_frames[i])[i];
-      auto [it, fresh] = node_of.try_emplace(v, static_cast<std::uint32_t>(node_of.size()));
-      if (fresh) {
-        bc.node_vertex.push_back(v);
-        const auto& p = m.point_of_vertex_attribute(h.vertices[v]);
-        blocks_mesh.points.push_back({p.x(), p.y(), p.z()});
-      }
-      nodes[i] = it->second;
-    }
-    blocks_mesh.hexes.push_back(nodes);
+  std::vector<std::array<std::vector<Idx>, 6>> sides(nb);
+  for (std::uint32_t b = 0; b < nb; ++b) {
     sides[b] = block_side_quads(g, corners[b][0], bc.blocks[b].size);
     for (int f = 0; f < 6; ++f)
       for (const Idx q : sides[b][f]) side_owner[g.side(q)] = 6 * b + f;
   }
-  std::vector<std::uint32_t> opposite(6 * bc.blocks.size(), unassigned);
-  for (std::uint32_t b = 0; b < bc.blocks.size(); ++b)
+  for (std::uint32_t b = 0; b < nb; ++b)
     for (int f = 0; f < 6; ++f) {
       const auto& quads = sides[b][f];
       std::uint32_t other = unassigned;
@@ -423,12 +424,59 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
           return;
         }
       }
-      opposite[6 * b + f] = other;
     }
+  std::vector<std::uint32_t> b_beta3(24 * nb, unassigned);
+  for (std::uint32_t x = 0; x < 24 * nb; ++x) {
+    const Idx d = h_dart_index(x);
+    if (g.free3(d)) continue;
+    const std::uint32_t across = b_dart_of[g.b1(g.b3(d))];
+    if (across == unassigned) {
+      bc.error = "slot " + std::to_string(x % 24) + " of block " + std::to_string(x / 24) +
+                 " meets no block corner across its face";
+      return;
+    }
+    b_beta3[x] = Index_view::b0(across);
+  }
+  // Nodes: block corners joined across the glued darts (first seen, first numbered).
+  std::vector<std::uint32_t> parent(8 * nb);
+  for (std::uint32_t c = 0; c < 8 * nb; ++c) parent[c] = c;
+  auto root = [&](std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  for (std::uint32_t x = 0; x < 24 * nb; ++x)
+    if (b_beta3[x] != unassigned) {
+      const std::uint32_t a = root(8 * (x / 24) + local_hex::origin(x % 24)),
+                          c = root(8 * (b_beta3[x] / 24) + local_hex::target(b_beta3[x] % 24));
+      parent[std::max(a, c)] = std::min(a, c);
+    }
+  Hex_mesh blocks_mesh;
+  std::vector<std::uint32_t> node_of(8 * nb, unassigned);
+  for (std::uint32_t b = 0; b < nb; ++b) {
+    Hex_vertices nodes;
+    for (int i = 0; i < 8; ++i) {
+      const std::uint32_t v = hex_corners(m, bc.blocks[b].corner_frames[i])[i];
+      std::uint32_t& node = node_of[root(8 * b + i)];
+      if (node == unassigned) {
+        node = static_cast<std::uint32_t>(bc.node_vertex.size());
+        bc.node_vertex.push_back(v);
+        const auto& p = m.point_of_vertex_attribute(h.vertices[v]);
+        blocks_mesh.points.push_back({p.x(), p.y(), p.z()});
+      } else if (bc.node_vertex[node] != v) {
+        bc.error = "corner " + std::to_string(i) + " of block " + std::to_string(b) + " is node " +
+                   std::to_string(node) + " of the gluing but lies at mesh vertex " + std::to_string(v) +
+                   ", not " + std::to_string(bc.node_vertex[node]);
+        return;
+      }
+      nodes[i] = node;
+    }
+    blocks_mesh.hexes.push_back(nodes);
+  }
   try {
-    build_glued_hex_map(blocks_mesh, opposite, bc.map);
+    build_dart_glued_hex_map(blocks_mesh, b_beta3, bc.map);
   } catch (const std::exception& e) {
     bc.map.clear();
+    bc.node_vertex.clear();
     bc.error = std::string("the blocks do not form a 3-map: ") + e.what();
     return;
   }
@@ -596,6 +644,14 @@ Base_complex_report check_base_complex(const Base_complex& bc, Hex_map& h,
     return fail("B5 singular B-edges: they cover " + std::to_string(covered.size()) +
                 " irregular hex edges, S has " + std::to_string(irregular.size()));
   return {};
+}
+
+void extract_checked_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc,
+                                  const Cell_counts* h_counts) {
+  extract_base_complex(h, s, bc);
+  if (!bc.error.empty()) throw Internal_error("base-complex: not built: " + bc.error);
+  const Base_complex_report r = check_base_complex(bc, h, s, h_counts);
+  if (!r.ok()) throw Internal_error("base-complex: invariant failed: " + r.failed);
 }
 
 }  // namespace hexcmap

@@ -1,5 +1,7 @@
 #include "hexcmap/cmap/build.h"
 
+#include <algorithm>
+#include <array>
 #include <exception>
 #include <thread>
 
@@ -9,9 +11,8 @@
 namespace hexcmap {
 namespace {
 
-/// Creates the darts of every hex and links beta1, beta2 and, across the
-/// matched quads, beta3.  \pre the matching is consistent and oriented.
-void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, Hex_map& map) {
+/// One vertex attribute per mesh vertex, with Vertex_data (id, 0, id).
+void create_vertices(const Hex_mesh& mesh, Hex_map& map) {
   Lcc& m = map.lcc;
   map.vertices.reserve(mesh.points.size());
   for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
@@ -19,19 +20,33 @@ void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, H
     map.vertices.push_back(m.create_vertex_attribute(Map_point(p[0], p[1], p[2])));
     m.info_of_attribute<0>(map.vertices.back()) = Vertex_data{v, 0, v};
   }
+}
+
+/// Creates the 24 darts of hex h, linked by beta1 and beta2, and registers it.
+void create_hex(const Hex_mesh& mesh, std::uint32_t h, Hex_map& map, std::array<Dart, 24>& d) {
+  Lcc& m = map.lcc;
+  const auto& hv = mesh.hexes[h];
+  for (int s = 0; s < 24; ++s) {
+    d[s] = m.create_dart(map.vertices[hv[local_hex::origin(s)]]);
+    m.info(d[s]) = Dart_data{h, static_cast<std::uint32_t>(s)};
+  }
+  for (int s = 0; s < 24; ++s) {
+    m.basic_link_beta_1(d[s], d[local_hex::next(s)]);
+    if (local_hex::beta2[s] > s) m.basic_link_beta_for_involution<2>(d[s], d[local_hex::beta2[s]]);
+  }
+  map.hex_darts.push_back(d[0]);
+}
+
+/// Creates the darts of every hex and links beta1, beta2 and, across the
+/// matched quads, beta3.  \pre the matching is consistent and oriented.
+void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, Hex_map& map) {
+  Lcc& m = map.lcc;
+  create_vertices(mesh, map);
   map.hex_darts.reserve(mesh.hexes.size());
   std::array<Dart, 24> d;
   for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h) {
     const auto& hv = mesh.hexes[h];
-    for (int s = 0; s < 24; ++s) {
-      d[s] = m.create_dart(map.vertices[hv[local_hex::origin(s)]]);
-      m.info(d[s]) = Dart_data{h, static_cast<std::uint32_t>(s)};
-    }
-    for (int s = 0; s < 24; ++s) {
-      m.basic_link_beta_1(d[s], d[local_hex::next(s)]);
-      if (local_hex::beta2[s] > s) m.basic_link_beta_for_involution<2>(d[s], d[local_hex::beta2[s]]);
-    }
-    map.hex_darts.push_back(d[0]);
+    create_hex(mesh, h, map, d);
     // Glue to the already built neighbours: the dart a->b of this quad meets
     // the dart b->a of the neighbour's quad.
     for (int f = 0; f < 6; ++f) {
@@ -103,6 +118,30 @@ Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::ui
   report.boundary_faces = matching.boundary_faces;
   report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
   create_darts(mesh, matching, map);
+  return report;
+}
+
+}  // namespace hexcmap
+
+namespace hexcmap {
+
+Build_report build_dart_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& beta3,
+                                      Hex_map& map) {
+  map.clear();
+  Build_report report;
+  report.boundary_faces = detail::check_dart_gluing(mesh, beta3);
+  report.interior_faces = (6 * mesh.hexes.size() - report.boundary_faces) / 2;
+  create_vertices(mesh, map);
+  map.hex_darts.reserve(mesh.hexes.size());
+  std::vector<Dart> darts(beta3.size());
+  std::array<Dart, 24> d;
+  for (std::uint32_t h = 0; h < mesh.hexes.size(); ++h) {
+    create_hex(mesh, h, map, d);
+    std::copy(d.begin(), d.end(), darts.begin() + 24 * std::size_t{h});
+  }
+  for (std::uint32_t x = 0; x < beta3.size(); ++x)
+    if (beta3[x] != detail::no_face && beta3[x] > x)
+      map.lcc.basic_link_beta_for_involution<3>(darts[x], darts[beta3[x]]);
   return report;
 }
 

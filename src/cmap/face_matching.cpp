@@ -172,6 +172,57 @@ void check_given_matching(const Hex_mesh& mesh, Face_matching& m) {
   m.boundary_faces = static_cast<std::size_t>(std::count(m.opposite.begin(), m.opposite.end(), no_face));
 }
 
+std::size_t check_dart_gluing(const Hex_mesh& mesh, const std::vector<std::uint32_t>& beta3) {
+  const std::size_t nh = mesh.hexes.size(), nv = mesh.points.size();
+  if (beta3.size() != 24 * nh) throw Build_error("dart gluing table has the wrong size");
+  for (std::size_t h = 0; h < nh; ++h)
+    for (const auto v : mesh.hexes[h])
+      if (v >= nv)
+        throw Build_error("hex " + std::to_string(h) + ": vertex id " + std::to_string(v) + " out of range (" +
+                          std::to_string(nv) + " vertices)");
+  auto dart = [](std::uint32_t x) {
+    return "hex " + std::to_string(x / 24) + " slot " + std::to_string(x % 24);
+  };
+  auto vertex = [&](std::uint32_t x, bool at_target) {
+    const int s = static_cast<int>(x % 24);
+    return mesh.hexes[x / 24][at_target ? local_hex::target(s) : local_hex::origin(s)];
+  };
+  auto next = [](std::uint32_t x) { return x - x % 24 + static_cast<std::uint32_t>(local_hex::next(x % 24)); };
+  auto previous = [](std::uint32_t x) { return x - x % 4 + (x % 4 + 3) % 4; };
+  // Corner 8 h + c of each hex, joined across the glued darts: the 0-orbits.
+  Union_find corners(8 * nh);
+  std::size_t free_quads = 0;
+  for (std::uint32_t x = 0; x < beta3.size(); ++x) {
+    const std::uint32_t y = beta3[x];
+    if (y == no_face) {
+      if (x % 4 == 0) ++free_quads;
+      if (beta3[next(x)] != no_face)
+        throw Build_error(dart(x) + " is 3-free but the next dart of its quad is not");
+      continue;
+    }
+    if (y >= beta3.size() || beta3[y] != x) throw Build_error("the gluing of " + dart(x) + " is not symmetric");
+    if (x / 4 == y / 4) throw Build_error(dart(x) + " is glued to a dart of its own quad");
+    if (beta3[next(x)] != previous(y))
+      throw Build_error("the gluing of " + dart(x) + " and " + dart(y) + " is not quad to quad, reversed");
+    if (vertex(x, false) != vertex(y, true) || vertex(x, true) != vertex(y, false))
+      throw Build_error(dart(x) + " and " + dart(y) + " are glued but do not join the same vertices reversed");
+    corners.unite(8 * (x / 24) + static_cast<std::uint32_t>(local_hex::origin(static_cast<int>(x % 24))),
+                  8 * (y / 24) + static_cast<std::uint32_t>(local_hex::target(static_cast<int>(y % 24))));
+  }
+  std::vector<std::uint32_t> orbit(nv, no_face);
+  for (std::uint32_t c = 0; c < 8 * nh; ++c) {
+    const std::uint32_t v = mesh.hexes[c / 8][c % 8], o = corners.find(c);
+    if (orbit[v] == no_face) orbit[v] = o;
+    else if (orbit[v] != o)
+      throw Build_error("vertex " + std::to_string(v) + " is two vertices of the gluing: corners of hexes " +
+                        std::to_string(orbit[v] / 8) + " and " + std::to_string(c / 8) +
+                        " at it are not connected across glued quads");
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (orbit[v] == no_face) throw Build_error("vertex " + std::to_string(v) + " is in no hex");
+  return free_quads;
+}
+
 std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
                                 std::vector<std::string>& warnings) {
   const std::size_t nh = mesh.hexes.size();

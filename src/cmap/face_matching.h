@@ -33,6 +33,10 @@ Face_matching match_faces(const Hex_mesh& mesh);
 /// \throws Build_error naming the quads
 void check_given_matching(const Hex_mesh& mesh, Face_matching& m);
 
+/// Checks a dart-level gluing (build_dart_glued_hex_map's contract); returns
+/// the number of 3-free quads.  \throws Build_error naming the darts or vertex
+std::size_t check_dart_gluing(const Hex_mesh& mesh, const std::vector<std::uint32_t>& beta3);
+
 /// Makes hex orientations consistent: a component whose order is mirrored
 /// everywhere is flipped in `mesh` (returns how many hexes were flipped and
 /// appends a warning); a component mixing both orders is a Build_error that

@@ -121,6 +121,84 @@ Hex_mesh singular_torus(int n, int s, int segments) {
   return m;
 }
 
+Hex_mesh twisted_ogrid_ring(int n, int rings, int segments, int quarter_turns) {
+  if (n < 1 || rings < 1 || segments < 3 || quarter_turns < 0 || quarter_turns > 3)
+    throw std::invalid_argument(
+        "twisted_ogrid_ring: needs n >= 1, rings >= 1, segments >= 3, 0 <= quarter_turns <= 3");
+  const double pi = std::acos(-1.0);
+  // The cross-section: the square's (n+1)^2 grid points, then each ring's 4 n
+  // points in counter-clockwise order from the square's corner (-1, -1).
+  const std::uint32_t side = static_cast<std::uint32_t>(n) + 1, around = 4 * static_cast<std::uint32_t>(n);
+  const std::uint32_t per_layer = side * side + static_cast<std::uint32_t>(rings) * around;
+  auto square = [&](int i, int j) { return static_cast<std::uint32_t>(j) * side + static_cast<std::uint32_t>(i); };
+  auto square_boundary = [&](std::uint32_t k) -> std::array<int, 2> {
+    const int t = static_cast<int>(k % around), q = t / n, r = t % n;
+    switch (q) {
+      case 0: return {r, 0};
+      case 1: return {n, r};
+      case 2: return {n - r, n};
+      default: return {0, n - r};
+    }
+  };
+  auto ring = [&](int r, std::uint32_t k) -> std::uint32_t {
+    if (r == 0) {
+      const auto [i, j] = square_boundary(k);
+      return square(i, j);
+    }
+    return side * side + static_cast<std::uint32_t>(r - 1) * around + k % around;
+  };
+  std::vector<std::array<double, 2>> uv(per_layer);
+  std::vector<std::uint32_t> turned(per_layer);  // the point a quarter turn on
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      uv[square(i, j)] = {-1 + 2.0 * i / n, -1 + 2.0 * j / n};
+      turned[square(i, j)] = square(n - j, i);
+    }
+  for (int r = 1; r <= rings; ++r)
+    for (std::uint32_t k = 0; k < around; ++k) {
+      const auto q = uv[ring(0, k)];
+      const double t = double(r) / rings, len = std::hypot(q[0], q[1]);
+      uv[ring(r, k)] = {(1 - t) * q[0] + t * 2 * q[0] / len, (1 - t) * q[1] + t * 2 * q[1] / len};
+      turned[ring(r, k)] = ring(r, k + static_cast<std::uint32_t>(n));
+    }
+  // Counter-clockwise quads of the cross-section.
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) quads.push_back({square(i, j), square(i + 1, j), square(i + 1, j + 1), square(i, j + 1)});
+  for (int r = 1; r <= rings; ++r)
+    for (std::uint32_t k = 0; k < around; ++k)
+      quads.push_back({ring(r - 1, k), ring(r, k), ring(r, k + 1), ring(r - 1, k + 1)});
+  // Layer L turns the cross-section by L / segments of the total twist
+  // (three quarters as minus one), so the closing layer is the first one turned.
+  const double twist = (quarter_turns == 3 ? -1 : quarter_turns) * pi / 2;
+  Hex_mesh m;
+  m.points.reserve(static_cast<std::size_t>(per_layer) * segments);
+  for (int layer = 0; layer < segments; ++layer) {
+    const double angle = 2 * pi * layer / segments, phi = twist * layer / segments;
+    for (std::uint32_t v = 0; v < per_layer; ++v) {
+      const double u = std::cos(phi) * uv[v][0] - std::sin(phi) * uv[v][1];
+      const double w = std::sin(phi) * uv[v][0] + std::cos(phi) * uv[v][1];
+      m.points.push_back({(5 + u) * std::cos(angle), (5 + u) * std::sin(angle), w});
+    }
+  }
+  auto closing = [&](std::uint32_t v) {
+    for (int t = 0; t < quarter_turns; ++t) v = turned[v];
+    return v;
+  };
+  for (int layer = 0; layer < segments; ++layer)
+    for (const auto& q : quads) {
+      const std::uint32_t b = static_cast<std::uint32_t>(layer) * per_layer;
+      Hex_vertices h;
+      for (int c = 0; c < 4; ++c) {
+        h[c] = b + q[c];
+        h[c + 4] = layer + 1 < segments ? b + per_layer + q[c] : closing(q[c]);
+      }
+      // (u, w, angle) is a mirrored frame of space (as in singular_torus).
+      m.hexes.push_back(mirrored(h));
+    }
+  return m;
+}
+
 bool pillow_box(Hex_mesh& mesh, const Point3& lo, const Point3& hi, double shrink) {
   const std::size_t nh = mesh.hexes.size();
   std::vector<char> in(nh, 0);

@@ -20,8 +20,17 @@
 //   quads after steps 0 and L/2 of that walk, each traced straight like a
 //   separation surface (so it cuts every component it crosses).
 // Two is the fewest cuts of a cycle: with one, a block's two ends would be
-// the same quads and its 8 corners only 4 vertices.  Both numbers are
-// reported: `components` (the partition, before cuts) and `blocks`.
+// the same quads and its 8 corners only 4 vertices.  Where the walk closes
+// turned (a tube closed up with a twist: its period spans several turns),
+// steps 0 and L/2 can be one cross-section; the second cut is then the
+// first, and the block's two ends are that cut seen from both sides.
+// `cut_surfaces` counts the distinct cuts.  Both numbers are reported:
+// `components` (the partition, before cuts) and `blocks`.
+//
+// B's gluing is dart to dart (build_dart_glued_hex_map) and its nodes are
+// the 0-orbits of that gluing, so a block may be glued to itself and two of
+// its corners may be one node; node_vertex maps each node to the mesh vertex
+// it lies at (one node per vertex: checked).
 //
 // Dart links: B dart (block b, slot s) <-> H dart h_dart(): in the corner hex
 // of b at the B dart's corner, the H dart of the same slot; it has the same
@@ -77,7 +86,9 @@ struct Base_complex {
   std::size_t singular_edges = 0, regular_edges = 0;
   std::int64_t euler = 0;
   /// Empty when B could be built; else why not (then `map` is empty and only
-  /// the partition is meaningful).
+  /// the partition is meaningful).  H being valid (the precondition), a
+  /// failure here is hexcmap's limitation (the cut rule) or bug, never the
+  /// input's fault: extract_checked_base_complex throws it as Internal_error.
   std::string error;
   /// H's beta3 in index form at extraction time (dart = 24 hex + slot),
   /// the array the extraction and check_base_complex walk on.
@@ -96,6 +107,15 @@ struct Base_complex {
 /// \post bc.error empty and check_base_complex(bc, h, s).ok(), or bc.error
 ///       says why B could not be built (the partition is still filled).
 void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc);
+
+/// extract_base_complex, then check_base_complex: for callers that report
+/// to a user.
+/// \throws Internal_error (cmap/internal_error.h) when B could not be built
+///         (bc.error) or breaks an invariant; what() is "base-complex: "
+///         followed by the reason.  The partition in `bc` is kept.
+/// \pre as extract_base_complex
+void extract_checked_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc,
+                                  const Cell_counts* h_counts = nullptr);
 
 /// H dart of B dart `b` (see the header comment).
 Dart h_dart(const Base_complex& bc, Hex_map& h, Dart_const b);

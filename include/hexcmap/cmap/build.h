@@ -55,4 +55,22 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map);
 Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& opposite,
                                  Hex_map& map);
 
+/// Builds `map` from hexes glued dart by dart: beta3[24 h + s] = 24 h' + s'
+/// when the dart of slot s of hex h (cmap/local_hex.h) is 3-linked with slot
+/// s' of hex h', or 0xffffffff where it is 3-free.  For complexes whose
+/// cells meet themselves: a base-complex block glued to itself, or two of
+/// whose corners are one node, which neither a vertex-set matching nor a
+/// quad gluing can say.  Here mesh.hexes may repeat a vertex id; each vertex
+/// id must be one vertex of the gluing (one 0-orbit), and a hex may be glued
+/// to itself along two distinct quads.
+/// \pre hexes positively ordered (no re-orientation is made)
+/// \throws Build_error when beta3 is not an involution, links darts of one
+///         quad, is not quad to quad with opposite directions (beta3 beta1 =
+///         beta0 beta3), links darts whose ends are not the same vertex ids
+///         reversed, or when a vertex id is not exactly one 0-orbit (the
+///         corners of its hexes not connected across glued quads, or unused).
+/// \post as build_hex_map
+Build_report build_dart_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& beta3,
+                                      Hex_map& map);
+
 }  // namespace hexcmap

@@ -32,6 +32,21 @@ Hex_mesh singular_column(int n, int s, int layers);
 /// \pre n >= 3, s >= 1, segments >= 3
 Hex_mesh singular_torus(int n, int s, int segments);
 
+/// An O-grid swept around a circle and closed up with a twist: the cross
+/// section is an n x n square of quads surrounded by `rings` rings of 4 n
+/// quads (its four corners interior valence-3 vertices, its boundary without
+/// corner); it is swept over `segments` layers, and the last layer is glued
+/// to the first turned by `quarter_turns` quarters of a turn.
+/// Known structure: no singular node, chi = 0; the four square corners
+/// swept are closed I3 curves: 4 curves of `segments` edges (quarter_turns
+/// 0), 2 of 2 segments (2), or one of 4 segments (1, 3).  Base-complex
+/// components: the square's tube plus the outer sectors, which the turn
+/// joins: 5, 3, 2, 2.  With a turn the tube closes on itself rotated, so
+/// a block's two ends are one cut seen from both sides (hexcmap's
+/// KPDloekr-hex of the 2016 Closed-Form Polycube archive is of this kind).
+/// \pre n >= 1, rings >= 1, segments >= 3, 0 <= quarter_turns <= 3
+Hex_mesh twisted_ogrid_ring(int n, int rings, int segments, int quarter_turns);
+
 /// Inserts a sheet (pillowing) around the hexes whose centroid lies in the
 /// box [lo, hi]: every interior quad between the region and the rest is
 /// replaced by a new hex, region-side vertices are duplicated and pulled
