@@ -14,6 +14,7 @@ add_executable(test_cmap
   cmap/test_build.cpp
   cmap/test_validity.cpp
   cmap/test_build_glued.cpp
+  cmap/test_split_nonmanifold.cpp
   singularity/test_singularity.cpp
   quality/test_scaled_jacobian.cpp
   generate/test_generators.cpp

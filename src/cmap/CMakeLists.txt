@@ -3,6 +3,7 @@ add_library(hexcmap_cmap
   face_matching.cpp   # no CGAL
   hex_map.cpp
   build.cpp
-  validity.cpp)
+  validity.cpp
+  split_nonmanifold.cpp)  # no CGAL
 target_include_directories(hexcmap_cmap PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(hexcmap_cmap PUBLIC CGAL::CGAL hexcmap_io PRIVATE Threads::Threads hexcmap_warnings)

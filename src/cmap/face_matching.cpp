@@ -291,7 +291,7 @@ std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
   return flipped;
 }
 
-void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_multi_edges) {
+Star_classes star_classes(const Hex_mesh& mesh, const Face_matching& m) {
   const std::size_t nh = mesh.hexes.size();
   Union_find corners(8 * nh), edges(12 * nh);
   for (std::uint32_t fs = 0; fs < 6 * nh; ++fs) {
@@ -308,11 +308,22 @@ void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_mul
                   12 * (o / 6) + local_hex::edge_index(a2, b2));
     }
   }
+  Star_classes r;
+  r.corner.resize(8 * nh);
+  r.edge.resize(12 * nh);
+  for (std::uint32_t c = 0; c < 8 * nh; ++c) r.corner[c] = corners.find(c);
+  for (std::uint32_t e = 0; e < 12 * nh; ++e) r.edge[e] = edges.find(e);
+  return r;
+}
+
+void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_multi_edges) {
+  const std::size_t nh = mesh.hexes.size();
+  const Star_classes classes = star_classes(mesh, m);
   // Each edge class is one edge of the map; two classes on one vertex pair
   // are hexes meeting along an edge with no quad between them.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> edge_classes;
   for (std::uint32_t s = 0; s < 12 * nh && !allow_multi_edges; ++s) {
-    if (edges.find(s) != s) continue;
+    if (classes.edge[s] != s) continue;
     const auto& h = mesh.hexes[s / 12];
     const auto& e = hex_edges[s % 12];
     const std::uint64_t a = std::min(h[e[0]], h[e[1]]), b = std::max(h[e[0]], h[e[1]]);
@@ -328,7 +339,7 @@ void check_manifold(const Hex_mesh& mesh, const Face_matching& m, bool allow_mul
                         " meet along it with no quad between them");
   std::vector<std::uint32_t> first_class(mesh.points.size(), no_face);
   for (std::uint32_t c = 0; c < 8 * nh; ++c) {
-    if (corners.find(c) != c) continue;
+    if (classes.corner[c] != c) continue;
     const std::uint32_t v = mesh.hexes[c / 8][c % 8];
     if (first_class[v] != no_face)
       throw Build_error("non-manifold vertex " + std::to_string(v) + ": hexes " +

@@ -45,6 +45,15 @@ std::size_t check_dart_gluing(const Hex_mesh& mesh, const std::vector<std::uint3
 std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
                                 std::vector<std::string>& warnings);
 
+/// The stars of a hex soup read as a 3-map reads them: hex corners (8 h + c)
+/// and hex edges (12 h + e, hex_edges order) joined across glued quads.
+/// Each entry is its class's smallest member, so one class per vertex of
+/// the map (per edge).  \pre m = match_faces(mesh) or a checked given matching
+struct Star_classes {
+  std::vector<std::uint32_t> corner, edge;
+};
+Star_classes star_classes(const Hex_mesh& mesh, const Face_matching& m);
+
 /// Rejects non-manifold vertices (every vertex's hex corners must be
 /// connected across glued quads) and, unless `allow_multi_edges`, two edges
 /// between the same two vertices (in a mesh: hexes meeting along an edge
