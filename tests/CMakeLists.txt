@@ -15,6 +15,7 @@ add_executable(test_cmap
   cmap/test_validity.cpp
   cmap/test_build_glued.cpp
   cmap/test_split_nonmanifold.cpp
+  cmap/test_orientation_errors.cpp
   singularity/test_singularity.cpp
   quality/test_scaled_jacobian.cpp
   generate/test_generators.cpp

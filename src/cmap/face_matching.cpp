@@ -47,6 +47,20 @@ int relative_orientation(const Key& a, const Key& b) {
   return 0;
 }
 
+/// Signed volume term of quad slot fs (outward order of its hex) for the
+/// divergence theorem: 6 x the volume its two triangles cone to the origin.
+double outward_volume(const Hex_mesh& mesh, std::uint32_t fs) {
+  const Key k = face_vertices(mesh, fs);
+  const auto& a = mesh.points[k[0]];
+  double v = 0;
+  for (int t = 1; t < 3; ++t) {
+    const auto& b = mesh.points[k[t]];
+    const auto& c = mesh.points[k[t + 1]];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v;
+}
+
 struct Union_find {
   std::vector<std::uint32_t> parent;
   explicit Union_find(std::size_t n) : parent(n) {
@@ -259,17 +273,8 @@ std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
     // not depend on interior tangling.
     double volume = 0;
     for (const std::uint32_t h : component)
-      for (int f = 0; f < 6; ++f) {
-        if (m.opposite[6 * h + f] != no_face) continue;
-        const auto k = face_vertices(mesh, 6 * h + f);
-        const auto& a = mesh.points[k[0]];
-        for (int t = 1; t < 3; ++t) {
-          const auto& b = mesh.points[k[t]];
-          const auto& c = mesh.points[k[t + 1]];
-          volume += sign[h] * (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                               a[2] * (b[0] * c[1] - b[1] * c[0]));
-        }
-      }
+      for (int f = 0; f < 6; ++f)
+        if (m.opposite[6 * h + f] == no_face) volume += sign[h] * outward_volume(mesh, 6 * h + f);
     const std::int8_t mirrored_sign = volume >= 0 ? -1 : 1;
     std::vector<std::uint32_t> mirrored_hexes;
     for (const std::uint32_t h : component)
@@ -277,6 +282,30 @@ std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
     if (mirrored_hexes.empty()) continue;
     if (mirrored_hexes.size() < component.size()) {
       std::sort(mirrored_hexes.begin(), mirrored_hexes.end());
+      // A hex of the smaller class whose own vertex order encloses a positive
+      // volume is not listed mirrored: flipping it would invert it.  It and
+      // its neighbour across a quad where the classes meet both lie on the
+      // same side of that quad (their outward cycles run the same way): the
+      // hexes overlap, the mesh folds there, and no order orients both.
+      std::vector<std::uint32_t> folded;
+      for (const std::uint32_t h : mirrored_hexes) {
+        double own = 0;
+        for (int f = 0; f < 6; ++f) own += outward_volume(mesh, 6 * static_cast<std::uint32_t>(h) + f);
+        if (own > 0) folded.push_back(h);
+      }
+      for (const std::uint32_t h : folded)
+        for (int f = 0; f < 6; ++f) {
+          const std::uint32_t o = m.opposite[6 * h + f];
+          if (o == no_face || sign[o / 6] == mirrored_sign) continue;
+          throw Build_error("hexes " + std::to_string(h) + " and " + std::to_string(o / 6) +
+                            " overlap: both lie on the same side of their shared " +
+                            face_name(face_vertices(mesh, 6 * h + f)) +
+                            " (each positively oriented in its own vertex order, the quad listed the "
+                            "same way round by both), so no vertex order orients them consistently; " +
+                            std::to_string(folded.size()) + " of " + std::to_string(component.size()) +
+                            " hexes of a connected part fold over their neighbours this way: " +
+                            id_list(folded));
+        }
       throw Build_error(std::to_string(mirrored_hexes.size()) + " of " +
                         std::to_string(component.size()) +
                         " hexes of a connected part have a vertex order mirrored against their "

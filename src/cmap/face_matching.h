@@ -40,7 +40,10 @@ std::size_t check_dart_gluing(const Hex_mesh& mesh, const std::vector<std::uint3
 /// Makes hex orientations consistent: a component whose order is mirrored
 /// everywhere is flipped in `mesh` (returns how many hexes were flipped and
 /// appends a warning); a component mixing both orders is a Build_error that
-/// lists the hexes mirrored against the geometry of their component.
+/// lists the hexes mirrored against the geometry of their component, or,
+/// when some of them enclose a positive volume in their own order (flipping
+/// would invert them), names a pair of overlapping hexes on one side of
+/// their shared quad and lists those folded hexes.
 /// \pre m = match_faces(mesh)
 std::size_t orient_consistently(Hex_mesh& mesh, const Face_matching& m,
                                 std::vector<std::string>& warnings);

@@ -91,5 +91,27 @@ TEST(HexalabArchive, RockarmSplitNonmanifold) {
   EXPECT_TRUE(s.error.empty()) << s.error;
 }
 
+// Hexes folded over their neighbours, each positively oriented in its own
+// order: named as overlapping, not as a mirrored vertex order.
+TEST(HexalabArchive, KittenWithBifur3IsAFold) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  const auto path = dataset(root, "2016 - Structured Volume Decomposition via Generalized Sweeping",
+                            "hex_mesh/kitten_with_bifur/kitten_with_bifur_3.mesh");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  Hex_mesh mesh = io::read_mesh(path.string());
+  try {
+    Hex_map map;
+    build_hex_map(mesh, map);
+    ADD_FAILURE() << "kitten_with_bifur_3 built";
+  } catch (const Build_error& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("hexes 8064 and 8223 overlap: both lie on the same side of their shared quad"),
+              std::string::npos) << w;
+    EXPECT_NE(w.find("40 of 34880 hexes of a connected part fold over their neighbours"), std::string::npos) << w;
+    EXPECT_EQ(w.find("mirrored"), std::string::npos) << w;
+  }
+}
+
 }  // namespace
 }  // namespace hexcmap

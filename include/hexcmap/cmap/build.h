@@ -28,7 +28,10 @@ struct Build_report {
 ///  - a quad shared by three or more hexes; a hex glued to itself;
 ///    two hexes sharing more than one quad (duplicate hexes);
 ///  - hexes whose vertex order is mirrored against their neighbours (the
-///    smaller class is listed);
+///    smaller class is listed); where hexes of that class are positively
+///    oriented in their own order, the fault is not the order but a fold:
+///    two hexes on the same side of their shared quad (overlapping), named
+///    with the quad, and the folded hexes listed;
 ///  - a non-manifold edge (hexes meeting along an edge with no quad between)
 ///    or a non-manifold vertex (hexes meeting only at a vertex).
 /// A connected component whose hexes are all mirrored (its boundary encloses
