@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "hexcmap/base_complex/base_complex.h"
@@ -527,18 +529,20 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
 }  // namespace
 
 Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& o) {
+  if (const std::string problem = align_options_problem(o); !problem.empty())
+    throw std::invalid_argument("align: " + problem);
   const auto t0 = Clock::now();
   Align_report r;
   r.hexes_before = input.hexes.size();
-  r.sj_before = summarize_quality(input);
-
-  stage(o, "features");
-  const Boundary_features features = detect_features(input, o.feature_angle);
-  r.feature_corners = features.corners;
-  r.feature_curve_vertices = features.curve_vertices;
   Hex_map h;
   Hex_mesh arrays = input;  // the builder may re-orient a wholly mirrored mesh
-  build_hex_map(arrays, h);
+  r.warnings = build_hex_map(arrays, h).warnings;
+  r.sj_before = summarize_quality(arrays);
+
+  stage(o, "features");
+  const Boundary_features features = detect_features(arrays, o.feature_angle);
+  r.feature_corners = features.corners;
+  r.feature_curve_vertices = features.curve_vertices;
   const std::string input_signature = signature(extract_singularity(h), false);
   for (std::uint32_t v = 0; v < h.vertices.size(); ++v) {
     std::uint32_t& flags = h.lcc.info_of_attribute<0>(h.vertices[v]).flags;
@@ -548,7 +552,7 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   const Hex_mesh start = export_hex_mesh(h);
   const Vertex_tags start_tags = vertex_tags(h);
   std::optional<Reference> reference;
-  if (o.optimize) reference.emplace(input, features);
+  if (o.optimize) reference.emplace(arrays, features);
   const Reference* ref = o.optimize ? &*reference : nullptr;
 
   Alignment_run run = run_alignment(start, start_tags, ref, o, o.search, o.max_removals);
@@ -611,12 +615,38 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
   r.hexes_after = output.hexes.size();
   r.sj_after = run.result ? run.result->quality : summarize_quality(output);
-  r.hausdorff_ratio = run.result ? run.result->hausdorff : hausdorff_ratio(output, input);
+  const bool unchanged = output.points == arrays.points && output.hexes == arrays.hexes;
+  r.hausdorff_ratio = run.result ? run.result->hausdorff : unchanged ? 0.0 : hausdorff_ratio(output, arrays);
   r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
                                    static_cast<double>(r.components_before)
                              : 0.0;
   r.seconds = since(t0);
   return r;
+}
+
+std::string align_options_problem(const Align_options& o) {
+  const auto finite_at_least = [](double v, double low) { return std::isfinite(v) && v >= low; };
+  if (!finite_at_least(o.alpha, 0)) return "alpha must be a finite number >= 0";
+  if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) return "feature_angle must be in [0, 180] degrees";
+  if (!(o.removal_sj_floor >= 0 && o.removal_sj_floor <= 1)) return "removal_sj_floor must be in [0, 1]";
+  if (o.beam_width < 1) return "beam_width must be at least 1";
+  if (o.max_collapses < 1) return "max_collapses must be at least 1";
+  if (!finite_at_least(o.hausdorff_target, 0) || !finite_at_least(o.sj_min_target, -1) || !(o.sj_min_target <= 1) ||
+      !finite_at_least(o.sj_mean_target, -1) || !(o.sj_mean_target <= 1))
+    return "the geometry targets must be finite (hausdorff >= 0, scaled Jacobians in [-1, 1])";
+  if (!finite_at_least(o.min_stretch, 1)) return "min_stretch must be a finite number >= 1";
+  if (!o.search && (o.beam_width != 1 || o.max_collapses != Align_options{}.max_collapses))
+    return "beam_width and max_collapses apply to the search order only";
+  if (!o.refine && o.target_hexes != 0) return "target_hexes applies only with refine";
+  const bool each_removal = !o.search && o.optimize && o.check_each_removal;
+  if (!each_removal) {
+    const char* mode = o.search ? "the search order" : !o.optimize ? "optimize off" : "check_each_removal off";
+    if (o.removal_sj_floor > 0) return std::string("removal_sj_floor does not apply with ") + mode;
+    if (o.retry_stretched) return std::string("retry_stretched does not apply with ") + mode;
+    if (o.geometry_rings != Align_options{}.geometry_rings)
+      return std::string("geometry_rings does not apply with ") + mode;
+  }
+  return {};
 }
 
 }  // namespace hexcmap

@@ -1,9 +1,12 @@
 #include "hexcmap/geometry/boundary_surface.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <list>
 #include <thread>
+#include <unordered_set>
 #include <utility>
 
 #include <CGAL/AABB_traits.h>
@@ -109,10 +112,35 @@ double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
   return hausdorff_ratio(mesh, Boundary_surface(reference));
 }
 
-std::vector<Point3> Boundary_surface::fine_samples(int steps) const {
+namespace {
+
+// A triangle as its three corners in lexicographic order: equal keys, the
+// same triangle whatever its corner order.
+using Triangle_key = std::array<double, 9>;
+Triangle_key key_of(const Triangle& t) {
+  std::array<std::array<double, 3>, 3> c;
+  for (int i = 0; i < 3; ++i) c[i] = {t[i].x(), t[i].y(), t[i].z()};
+  std::sort(c.begin(), c.end());
+  return {c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]};
+}
+struct Triangle_key_hash {
+  std::size_t operator()(const Triangle_key& k) const noexcept {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (const double x : k) h = (h ^ std::bit_cast<std::uint64_t>(x + 0.0)) * 0x100000001b3ull;  // +0.0: -0 == 0
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+}  // namespace
+
+std::vector<Point3> Boundary_surface::fine_samples(int steps, const Boundary_surface* except) const {
+  std::unordered_set<Triangle_key, Triangle_key_hash> shared;
+  if (except)
+    for (const Triangle& t : except->tree_->triangles) shared.insert(key_of(t));
   std::vector<Point3> out;
   out.reserve(tree_->triangles.size() * static_cast<std::size_t>((steps + 1) * (steps + 2) / 2));
-  for (const Triangle& t : tree_->triangles)
+  for (const Triangle& t : tree_->triangles) {
+    if (!shared.empty() && shared.count(key_of(t))) continue;
     for (int i = 0; i <= steps; ++i)
       for (int j = 0; i + j <= steps; ++j) {
         const double u = static_cast<double>(i) / steps, w = static_cast<double>(j) / steps;
@@ -120,6 +148,7 @@ std::vector<Point3> Boundary_surface::fine_samples(int steps) const {
         for (int k = 0; k < 3; ++k) p[k] = (1 - u - w) * t[0][k] + u * t[1][k] + w * t[2][k];
         out.push_back(p);
       }
+  }
   return out;
 }
 
@@ -174,8 +203,10 @@ std::pair<double, std::size_t> farthest(const std::vector<Point3>& samples, cons
 
 Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b, int steps) {
   Hausdorff_halves h;
-  h.a_to_b = farthest(a.fine_samples(steps), b).first;
-  const std::vector<Point3> of_b = b.fine_samples(steps);
+  // A triangle both surfaces hold is at distance 0 from the other: only the
+  // others are sampled (after a local change, most of the surface).
+  h.a_to_b = farthest(a.fine_samples(steps, &b), b).first;
+  const std::vector<Point3> of_b = b.fine_samples(steps, &a);
   const auto [d, i] = farthest(of_b, a);
   h.b_to_a = d;
   if (d > 0) h.farthest_of_b = of_b[i];

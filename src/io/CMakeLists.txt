@@ -3,6 +3,7 @@ add_library(hexcmap_io
   atomic_file.cpp
   finish_mesh.cpp
   input_error.cpp
+  output_path.cpp
   medit.cpp
   read_mesh.cpp
   text_format.cpp

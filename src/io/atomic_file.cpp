@@ -1,8 +1,11 @@
 #include "hexcmap/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -15,35 +18,105 @@ namespace {
 
 constexpr std::size_t buffer_capacity = std::size_t{1} << 20;
 
+// ---- temporaries removed on a signal ------------------------------------------
+// A fixed table, so that the handler touches no allocator and no lock: a slot
+// is claimed with an atomic flag, its path written, then published.
+struct Temp_slot {
+  std::atomic<int> state{0};  // 0 free, 1 being written, 2 live
+  std::array<char, 4096> path{};
+};
+std::array<Temp_slot, 32> live_temporaries;
+
+int register_temporary(const std::string& path) {
+  if (path.size() >= std::tuple_size_v<decltype(Temp_slot::path)>) return -1;
+  for (int i = 0; i < static_cast<int>(live_temporaries.size()); ++i) {
+    int expected = 0;
+    Temp_slot& s = live_temporaries[i];
+    if (!s.state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(s.path.data(), path.c_str(), path.size() + 1);
+    s.state.store(2, std::memory_order_release);
+    return i;
+  }
+  return -1;  // more than 32 files open at once: not removed on a signal
+}
+
+void unregister_temporary(int slot) {
+  if (slot >= 0) live_temporaries[slot].state.store(0, std::memory_order_release);
+}
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+  for (Temp_slot& s : live_temporaries)
+    if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path.data());
+  // SA_RESETHAND restored the default action: the process ends by the signal.
+  ::raise(sig);
+}
+
+// The file a write to `target` lands in: symbolic links followed (relative
+// ones from their own directory), so that a link keeps pointing at the
+// written file.
+std::string resolve_links(const std::string& target) {
+  std::filesystem::path p(target);
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && std::filesystem::is_symlink(std::filesystem::symlink_status(p, ec)); ++hops) {
+    const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
+    if (ec) break;
+    p = link.is_absolute() ? link : p.parent_path() / link;
+  }
+  return p.string();
+}
+
 }  // namespace
 
-Atomic_file::Atomic_file(std::string target) : target_(std::move(target)) {
+void remove_temporaries_on_signals() {
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup keeps SIGHUP ignored
+    struct sigaction act {};
+    act.sa_handler = remove_temporaries_and_reraise;
+    ::sigemptyset(&act.sa_mask);
+    act.sa_flags = SA_RESETHAND;
+    ::sigaction(sig, &act, nullptr);
+  }
+}
+
+Atomic_file::Atomic_file(std::string target) : target_(std::move(target)), written_(resolve_links(target_)) {
   // O_EXCL on a fresh name instead of mkstemp: mkstemp's mode 0600 would
   // survive the rename, while 0666 lets the umask decide as for any new file.
   static std::atomic<unsigned long> counter{0};
   int err = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    temp_ = target_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    temp_ = written_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    slot_ = register_temporary(temp_);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ >= 0) {
-      buffer_.reserve(buffer_capacity);
-      return;
-    }
+    if (fd_ >= 0) break;
     err = errno;
+    unregister_temporary(slot_);
+    slot_ = -1;
     if (err != EEXIST) break;
   }
-  temp_.clear();
-  throw std::runtime_error("cannot write '" + target_ +
-                           "': cannot create a temporary file beside it: " + std::strerror(err));
+  if (fd_ < 0) {
+    temp_.clear();
+    throw Output_error("cannot write '" + target_ +
+                             "': cannot create a temporary file beside it: " + std::strerror(err));
+  }
+  // A file that is replaced keeps its permissions (and, for root, its owner).
+  struct stat old {};
+  if (::stat(written_.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
+    // Best effort: a file we may replace but not chown keeps our owner.
+    if (::geteuid() == 0 && ::fchown(fd_, old.st_uid, old.st_gid) != 0) errno = 0;
+    if (::fchmod(fd_, old.st_mode & 07777) != 0) errno = 0;
+  }
+  buffer_.reserve(buffer_capacity);
 }
 
 Atomic_file::~Atomic_file() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+  unregister_temporary(slot_);
 }
 
 void Atomic_file::fail(const char* what) const {
-  throw std::runtime_error("cannot write '" + target_ + "': " + what + ": " +
+  throw Output_error("cannot write '" + target_ + "': " + what + ": " +
                            std::strerror(errno));
 }
 
@@ -78,11 +151,13 @@ void Atomic_file::commit() {
   fd_ = -1;
   if (::close(fd) != 0) fail("close failed");
   std::error_code ec;
-  std::filesystem::rename(temp_, target_, ec);
+  std::filesystem::rename(temp_, written_, ec);
   if (ec)
-    throw std::runtime_error("cannot write '" + target_ + "': cannot rename the temporary file '" +
+    throw Output_error("cannot write '" + target_ + "': cannot rename the temporary file '" +
                              temp_ + "' onto it: " + ec.message());
   committed_ = true;
+  unregister_temporary(slot_);
+  slot_ = -1;
 }
 
 }  // namespace hexcmap::io

@@ -1,6 +1,7 @@
 #include "finish_mesh.h"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -37,6 +38,15 @@ void finish_mesh(Hex_mesh& mesh, const std::string& name, unsigned id_base,
       new_id[hex[i]] = 0;  // mark used
     }
   }
+
+  for (std::size_t v = 0; v < n; ++v)
+    if (new_id[v] != unused)
+      for (const double c : mesh.points[v])
+        if (std::fabs(c) > max_coordinate)
+          throw Input_error(name, 0,
+                            "vertex " + std::to_string(v + id_base) + " has coordinate " + number_text(c) +
+                                ", beyond +-" + number_text(max_coordinate) +
+                                ", where the geometry computations would overflow; scale the mesh down");
 
   std::uint32_t next = 0;
   std::size_t first_unused = n;

@@ -21,10 +21,17 @@ struct Hex_location {
 /// Called only when an error is about to be thrown, so it may rescan the file.
 using Hex_locator = std::function<Hex_location(std::size_t hex_index)>;
 
+/// The largest coordinate magnitude the readers accept.  The geometry code
+/// forms products of up to eight lengths (squared volumes, squared areas of
+/// cross products); (2 * 1e30)^8 stays far below DBL_MAX, and no published
+/// mesh comes near it.
+inline constexpr double max_coordinate = 1e30;
+
 /// Checks that every hex id is < points.size() and that no hex repeats a
 /// vertex, then drops the vertices no hex uses (keeping the order of the
 /// others and renumbering the hexes), reporting them.
 /// \param id_base  added to zero-based vertex ids in messages (1 for MEDIT).
+/// Also checks that no used vertex has a coordinate beyond +-max_coordinate.
 /// \pre !mesh.hexes.empty()
 /// \post the Hex_mesh invariant holds, except finiteness, which the parsers check.
 /// \throws Input_error "FILE[:LINE]: hex N: ..." naming the hex and the vertex.

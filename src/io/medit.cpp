@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 #include "finish_mesh.h"
 #include "hexcmap/io/atomic_file.h"
@@ -75,6 +76,7 @@ void read_vertices(Text_scanner& sc, Hex_mesh& mesh) {
   if (n > std::numeric_limits<std::uint32_t>::max())
     sc.fail(sc.context() + "vertex count " + std::to_string(n) + " exceeds 2^32 - 1");
   sc.check_count_fits(n, min_bytes(4));
+  sc.declare_tokens(n, 4);
   sc.begin_section("Vertices", n);
   mesh.points.resize(n);
   for (std::uint64_t i = 0; i < n; ++i) {
@@ -91,6 +93,7 @@ void read_vertices(Text_scanner& sc, Hex_mesh& mesh) {
 std::size_t read_hexahedra(Text_scanner& sc, Hex_mesh& mesh) {
   const std::uint64_t n = sc.read_unsigned("a hexahedron count");
   sc.check_count_fits(n, min_bytes(9));
+  sc.declare_tokens(n, 9);
   const std::size_t data_offset = sc.offset();
   sc.begin_section("Hexahedra", n);
   mesh.hexes.resize(n);
@@ -113,14 +116,43 @@ std::size_t read_hexahedra(Text_scanner& sc, Hex_mesh& mesh) {
 
 }  // namespace
 
-Hex_mesh parse_medit(std::string_view text, const std::string& name, Read_report* report_out) {
+void check_medit_start(std::string_view start, const std::string& name) {
+  // Text starts with a keyword (or a comment): binary data shows in its first
+  // token.  A stray byte further on is left to the parser, which names its line.
+  const std::size_t first = start.find_first_not_of(" \t\n\v\f\r");
+  if (first == std::string_view::npos) return;
+  std::size_t bad = std::string_view::npos;
+  for (std::size_t i = first; i < start.size() && i < first + 64; ++i) {
+    const auto c = static_cast<unsigned char>(start[i]);
+    if (c == ' ' || (c >= '\t' && c <= '\r')) break;
+    if (c < 0x20 || c >= 0x7f) {
+      bad = i;
+      break;
+    }
+  }
+  if (bad == std::string_view::npos) return;
+  // libMeshb's binary files start with the 32-bit code 1 in the writer's byte order.
+  const bool meshb = start.size() >= 4 && (start.substr(0, 4) == std::string_view("\1\0\0\0", 4) ||
+                                           start.substr(0, 4) == std::string_view("\0\0\0\1", 4));
+  throw Input_error(name, 0,
+                    "binary data (byte " + std::to_string(static_cast<unsigned char>(start[bad])) + " at offset " +
+                        std::to_string(bad) + ")" +
+                        (meshb ? ": this is a binary MEDIT file (.meshb, libMeshb's code 1 at its start)"
+                               : ": not an ASCII MEDIT file") +
+                        "; hexcmap reads ASCII .mesh files (libMeshb's or gmsh's converters write them)");
+}
+
+Hex_mesh parse_medit(std::string_view text, const std::string& name, Read_report* report_out,
+                     const Read_limits& limits) {
   Read_report local;
   Read_report& report = report_out ? *report_out : local;
   report = Read_report{};
   report.format = "medit";
   if (text.empty()) throw Input_error(name, 0, "empty file");
+  check_medit_start(text, name);
 
   Text_scanner sc(text, name, /*hash_comments=*/true);
+  sc.set_token_limit(limits.max_tokens);
   if (!sc.skip_space()) throw Input_error(name, 0, "empty file (only whitespace and comments)");
 
   Hex_mesh mesh;
@@ -168,6 +200,7 @@ Hex_mesh parse_medit(std::string_view text, const std::string& name, Read_report
       sc.begin_section(skip->name, 0);
       const std::uint64_t n = sc.read_unsigned("an entry count");
       sc.check_count_fits(n, min_bytes(skip->tokens_per_entry));
+      sc.declare_tokens(n, skip->tokens_per_entry);
       sc.begin_section(skip->name, n);
       const std::uint64_t tokens = n * skip->tokens_per_entry;  // no overflow: n fits the text
       const std::uint64_t got = sc.skip_tokens(tokens);
@@ -199,8 +232,11 @@ Hex_mesh parse_medit(std::string_view text, const std::string& name, Read_report
   return mesh;
 }
 
-void write_medit(const std::string& path, const Hex_mesh& mesh) {
-  detail::check_writable(path, mesh, {});
+void write_medit(const std::string& path, const Hex_mesh& mesh, const Medit_extras& extras) {
+  detail::check_writable(path, mesh, extras.lines);
+  if ((!extras.hex_refs.empty() && extras.hex_refs.size() != mesh.hexes.size()) ||
+      (!extras.line_refs.empty() && extras.line_refs.size() != extras.lines.size()))
+    throw std::invalid_argument("cannot write '" + path + "': a reference array of the wrong size");
   Atomic_file file(path);
   detail::Number_writer out(file);
   out.text("MeshVersionFormatted 2\nDimension 3\nVertices\n");
@@ -210,12 +246,33 @@ void write_medit(const std::string& path, const Hex_mesh& mesh) {
   out.text("Hexahedra\n");
   out.integer(mesh.hexes.size());
   out.text("\n");
-  for (const Hex_vertices& h : mesh.hexes) {
-    for (std::uint32_t v : h) {
+  const auto reference = [&out](const std::vector<std::int64_t>& refs, std::size_t i) {
+    const std::int64_t r = refs.empty() ? 0 : refs[i];
+    if (r < 0) out.text("-");
+    out.integer(static_cast<std::uint64_t>(r < 0 ? -r : r));
+    out.text("\n");
+  };
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+    for (std::uint32_t v : mesh.hexes[h]) {
       out.integer(std::uint64_t{v} + 1);
       out.text(" ");
     }
-    out.text("0\n");
+    reference(extras.hex_refs, h);
+  }
+  std::size_t edges = 0;
+  for (const Polyline& l : extras.lines) edges += l.vertices.size() - 1;
+  if (edges > 0) {
+    out.text("Edges\n");
+    out.integer(edges);
+    out.text("\n");
+    for (std::size_t l = 0; l < extras.lines.size(); ++l)
+      for (std::size_t i = 1; i < extras.lines[l].vertices.size(); ++i) {
+        out.integer(std::uint64_t{extras.lines[l].vertices[i - 1]} + 1);
+        out.text(" ");
+        out.integer(std::uint64_t{extras.lines[l].vertices[i]} + 1);
+        out.text(" ");
+        reference(extras.line_refs, l);
+      }
   }
   out.text("End\n");
   out.flush();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "finish_mesh.h"
+
 namespace hexcmap::io::detail {
 
 void check_writable(const std::string& path, const Hex_mesh& mesh,
@@ -15,6 +17,8 @@ void check_writable(const std::string& path, const Hex_mesh& mesh,
   for (std::size_t v = 0; v < n; ++v)
     for (double c : mesh.points[v])
       if (!std::isfinite(c)) fail("point " + std::to_string(v) + " is not finite");
+      else if (std::fabs(c) > max_coordinate)
+        fail("point " + std::to_string(v) + " has a coordinate beyond +-1e30, which the readers refuse");
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
     for (std::uint32_t v : mesh.hexes[h])
       if (v >= n)

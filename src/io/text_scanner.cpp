@@ -96,6 +96,15 @@ void Text_scanner::check_count_fits(std::uint64_t count, std::size_t min_bytes) 
        std::to_string(min_bytes) + "); truncated file or wrong count");
 }
 
+void Text_scanner::declare_tokens(std::uint64_t count, std::uint64_t per_entry) {
+  std::uint64_t tokens = 0;
+  if (__builtin_mul_overflow(count, per_entry, &tokens) ||
+      __builtin_add_overflow(tokens_declared_, tokens, &tokens_declared_) || tokens_declared_ > token_limit_)
+    fail(std::string(section_) + (section_.empty() ? "" : ": ") + "the file declares more than " +
+         std::to_string(token_limit_) + " numbers in all (" + std::to_string(count) +
+         " entries here), the reader's limit (Read_limits::max_tokens, --max-input-tokens)");
+}
+
 std::size_t Text_scanner::line_at(std::size_t off) const noexcept {
   return 1 + static_cast<std::size_t>(std::count(begin_, begin_ + off, '\n'));
 }

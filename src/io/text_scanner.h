@@ -119,6 +119,12 @@ class Text_scanner {
   /// plus separators) fit in the text left; called before reserving memory.
   void check_count_fits(std::uint64_t count, std::size_t min_bytes) const;
 
+  /// The most tokens the sections may declare in all (Read_limits::max_tokens).
+  void set_token_limit(std::uint64_t limit) noexcept { token_limit_ = limit; }
+  /// Adds a section's declared tokens (`count` entries of `per_entry`) to the
+  /// running total; throws, naming the section, once it passes the limit.
+  void declare_tokens(std::uint64_t count, std::uint64_t per_entry);
+
   // ---- errors (cold) -----------------------------------------------------------
   std::size_t line_at(std::size_t off) const noexcept;
   [[noreturn]] void fail_at(std::size_t off, const std::string& message) const;
@@ -154,6 +160,8 @@ class Text_scanner {
   std::string_view section_;
   std::uint64_t count_ = 0;
   std::uint64_t entry_ = 0;
+  std::uint64_t token_limit_ = UINT64_MAX;
+  std::uint64_t tokens_declared_ = 0;
 };
 
 }  // namespace hexcmap::io::detail

@@ -62,6 +62,8 @@ class Ascii_source {
     sc_.fail_at(sc_.offset() - 1, sc_.context() + m);
   }
   void done() {}
+  /// Nothing to add about an ASCII value.
+  std::string byte_order_hint(std::int64_t) const { return {}; }
 
  private:
   Text_scanner& sc_;
@@ -91,6 +93,16 @@ class Binary_source {
   }
   /// Moves the scanner past the data read.
   void done() { sc_.seek(static_cast<std::size_t>(p_ - base_)); }
+  /// For a count that makes no sense: what it reads as in the other byte
+  /// order, when that is a plausible node count (little-endian writers are
+  /// the common fault: legacy VTK BINARY is big-endian).
+  std::string byte_order_hint(std::int64_t v) const {
+    const std::uint32_t swapped = __builtin_bswap32(static_cast<std::uint32_t>(v));
+    if (swapped > 64) return {};
+    return "; read little-endian it is " + std::to_string(swapped) +
+           ": the file is probably little-endian, but legacy VTK BINARY data is big-endian "
+           "(write it as ASCII, or big-endian)";
+  }
 
  private:
   std::uint32_t be32() {
@@ -137,9 +149,22 @@ void read_points(Source& src, std::uint64_t n, std::vector<Point3>& points) {
 }
 
 struct Cell_records {
-  std::vector<Hex_vertices> hexes;         // the 8-node cells, in file order
+  std::vector<Hex_vertices> hexes;         // the 8-node cells, in file order; after
+                                           // read_types, only those taken as hexes
   std::vector<std::uint8_t> node_counts;   // per cell, clamped to 255
+  std::vector<std::uint64_t> hex_cells;    // after read_types: the cell id of each hex
 };
+
+// Whether an 8-node cell of type t is a hexahedron: a hexahedron, a voxel
+// (reordered), or a linear 3D cell whose type has a fixed node count other
+// than 8 (tetra, wedge, pyramid, pentagonal or hexagonal prism), which only a
+// writer that mislabels its hexes produces (the 2019 Symmetric Moving Frames
+// meshes label them tetra).  Types that may hold 8 nodes (poly-vertex,
+// poly-line, triangle strip, polygon, quadratic quad, polyhedron, Lagrange and
+// Bezier cells) and 2D cells are not hexes.
+bool taken_as_hex(std::int64_t t) {
+  return t == vtk_hexahedron || t == vtk_voxel || t == 10 || (t >= 13 && t <= 16);
+}
 
 template <class Source>
 std::uint32_t read_id(Source& src) {
@@ -162,11 +187,11 @@ void read_cells(Source& src, std::uint64_t n, std::uint64_t size, Cell_records& 
       src.fail("the first " + std::to_string(i) + " cells already use all " +
                std::to_string(size) + " values the CELLS header declares");
     const std::int64_t k = src.next_int("a node count");
-    if (k < 0) src.fail("node count " + std::to_string(k) + " is negative");
+    if (k < 0) src.fail("node count " + std::to_string(k) + " is negative" + src.byte_order_hint(k));
     if (static_cast<std::uint64_t>(k) > size - used - 1)
       src.fail("cell " + std::to_string(i) + " lists " + std::to_string(k) + " nodes but only " +
                std::to_string(size - used - 1) + " of the " + std::to_string(size) +
-               " values the CELLS header declares are left");
+               " values the CELLS header declares are left" + src.byte_order_hint(k));
     used += 1 + static_cast<std::uint64_t>(k);
     out.node_counts[i] = static_cast<std::uint8_t>(std::min<std::int64_t>(k, 255));
     if (k == 8) {
@@ -192,7 +217,7 @@ template <class Source>
 void read_types(Source& src, std::uint64_t n, Cell_records& cells, Read_report& report) {
   src.begin("CELL_TYPES", n);
   std::map<std::int64_t, std::size_t> relabelled, skipped;
-  std::size_t h = 0;
+  std::size_t h = 0, kept = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
     src.set_entry(i);
     const std::int64_t t = src.next_int("a cell type");
@@ -200,15 +225,20 @@ void read_types(Source& src, std::uint64_t n, Cell_records& cells, Read_report& 
       src.fail("cell " + std::to_string(i) + " has unknown cell type " + std::to_string(t));
     const unsigned k = cells.node_counts[i];
     if (k == 8) {
+      Hex_vertices v = cells.hexes[h++];
+      if (!taken_as_hex(t)) {
+        ++skipped[t];
+        continue;
+      }
       if (t != vtk_hexahedron) {
         ++relabelled[t];
         if (t == vtk_voxel) {  // voxel order is x-fastest lexicographic
-          Hex_vertices& v = cells.hexes[h];
           std::swap(v[2], v[3]);
           std::swap(v[6], v[7]);
         }
       }
-      ++h;
+      cells.hexes[kept++] = v;
+      cells.hex_cells.push_back(i);
     } else {
       if (t == vtk_hexahedron)
         src.fail("cell " + std::to_string(i) + " has type 12 (hexahedron) but " +
@@ -218,6 +248,7 @@ void read_types(Source& src, std::uint64_t n, Cell_records& cells, Read_report& 
     }
   }
   src.done();
+  cells.hexes.resize(kept);
 
   for (const auto& [t, count] : relabelled) {
     report.relabelled_hexes += count;
@@ -312,21 +343,8 @@ Header_line header_line(std::string_view bytes, std::size_t from) {
   return {text, next};
 }
 
-std::string_view trim(std::string_view s) {
-  const std::size_t b = s.find_first_not_of(" \t\r\v\f");
-  if (b == std::string_view::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\v\f") - b + 1);
-}
-
-}  // namespace
-
-Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report* report_out) {
-  Read_report local;
-  Read_report& report = report_out ? *report_out : local;
-  report = Read_report{};
-  if (bytes.empty()) throw Input_error(name, 0, "empty file");
-
-  // ---- header: three lines --------------------------------------------------
+// The first line, "# vtk DataFile Version X.Y"; returns it.
+Header_line check_first_line(std::string_view bytes, const std::string& name) {
   const Header_line l1 = header_line(bytes, 0);
   {
     Text_scanner h(l1.text, name, false);
@@ -349,6 +367,31 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
     if (major < 1 || major > 5)
       throw Input_error(name, 1, "unsupported VTK file version " + std::string(v));
   }
+  return l1;
+}
+
+std::string_view trim(std::string_view s) {
+  const std::size_t b = s.find_first_not_of(" \t\r\v\f");
+  if (b == std::string_view::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\v\f") - b + 1);
+}
+
+}  // namespace
+
+void check_vtk_start(std::string_view start, const std::string& name) {
+  if (start.find('\n') == std::string_view::npos && start.size() < 256) return;  // undecided
+  check_first_line(start, name);
+}
+
+Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report* report_out,
+                   const Read_limits& limits) {
+  Read_report local;
+  Read_report& report = report_out ? *report_out : local;
+  report = Read_report{};
+  if (bytes.empty()) throw Input_error(name, 0, "empty file");
+
+  // ---- header: three lines --------------------------------------------------
+  const Header_line l1 = check_first_line(bytes, name);
   if (l1.next >= bytes.size()) throw Input_error(name, 1, "truncated header: no title line");
   const Header_line l2 = header_line(bytes, l1.next);
   if (l2.next >= bytes.size())
@@ -365,6 +408,7 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
   report.format = binary ? "vtk-binary" : "vtk-ascii";
 
   Text_scanner sc(bytes, name, false);
+  sc.set_token_limit(limits.max_tokens);
   sc.seek(l3.next);
   {
     const std::string_view kw = sc.token();
@@ -423,10 +467,12 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
                                         " (float or double)");
       if (binary) {
         require_binary(sc, "POINTS", n, 3 * width);
+        sc.declare_tokens(n, 3);
         Binary_source src(sc, bytes, width);
         read_points(src, n, mesh.points);
       } else {
         sc.check_count_fits(n, 6);
+        sc.declare_tokens(n, 3);
         Ascii_source src(sc);
         read_points(src, n, mesh.points);
       }
@@ -446,10 +492,12 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
                 std::to_string(size) + " (each cell record holds at least its node count)");
       if (binary) {
         require_binary(sc, "CELLS", size, 4);
+        sc.declare_tokens(size, 1);
         Binary_source src(sc, bytes, 0);
         read_cells(src, cell_count, size, cells);
       } else {
         sc.check_count_fits(size, 2);
+        sc.declare_tokens(size, 1);
         cells_data_offset = sc.offset();
         Ascii_source src(sc);
         read_cells(src, cell_count, size, cells);
@@ -464,10 +512,12 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
                 std::to_string(cell_count) + " cells of CELLS");
       if (binary) {
         require_binary(sc, "CELL_TYPES", n, 4);
+        sc.declare_tokens(n, 1);
         Binary_source src(sc, bytes, 0);
         read_types(src, n, cells, report);
       } else {
         sc.check_count_fits(n, 2);
+        sc.declare_tokens(n, 1);
         Ascii_source src(sc);
         read_types(src, n, cells, report);
       }
@@ -488,13 +538,11 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
   if (cells.hexes.empty())
     throw Input_error(name, 0,
                       "no hexahedra: none of the " + std::to_string(cell_count) +
-                          " cells has 8 nodes");
+                          " cells has 8 nodes and a volume type");
   mesh.hexes = std::move(cells.hexes);
 
   const auto locate = [&](std::size_t h) {
-    std::uint64_t cell = 0;
-    for (std::size_t seen = 0; cell < cells.node_counts.size(); ++cell)
-      if (cells.node_counts[cell] == 8 && seen++ == h) break;
+    const std::uint64_t cell = cells.hex_cells[h];
     std::size_t line = 0;
     if (!binary) {  // the records were valid, so this rescan cannot fail
       Text_scanner rescan(bytes, name, false);

@@ -1,23 +1,34 @@
 // hexcmap -- command-line tool.  Subcommands: info, base-complex, sheets,
 // align, convert, generate.
 // Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
-// mesh, invalid map); 2 usage error.
-#include <unistd.h>
-
+// mesh); 2 usage error (bad arguments, an output path that cannot be written
+// or would overwrite an input), found before any work; 3 internal error (a
+// check of hexcmap's own failed on an input it accepted); 4 the system
+// refused (an output could not be written after all, memory ran out).
+#include <algorithm>
+#include <charconv>
 #include <chrono>
-#include <functional>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <new>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "hexcmap/align/align.h"
 #include "hexcmap/cmap/build_error.h"
+#include "hexcmap/cmap/internal_error.h"
+#include "hexcmap/cmap/split_nonmanifold.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/report/base_complex_info.h"
@@ -45,10 +56,10 @@ struct Loaded {
   double seconds = 0;
 };
 
-Loaded load(const std::string& path) {
+Loaded load(const std::string& path, const io::Read_limits& limits) {
   Loaded l;
   const auto t0 = std::chrono::steady_clock::now();
-  l.mesh = io::read_mesh(path, &l.read);
+  l.mesh = io::read_mesh(path, &l.read, limits);
   l.seconds = seconds_since(t0);
   return l;
 }
@@ -119,9 +130,24 @@ void print_info(std::ostream& o, const std::string& path, const Loaded& l, const
   o << "\n";
 }
 
+/// Writes the hexes with per-cell arrays and polylines in the format of the
+/// name's extension: VTK with the arrays as CELL_DATA (for ParaView), or
+/// MEDIT with array `hex_ref` as the hexes' references and array `line_ref`
+/// as the polylines' (written as Edges).  Refs index into `arrays`; -1: none.
+void write_annotated(const std::string& out, const Hex_mesh& mesh, const std::vector<io::Cell_array>& arrays,
+                     const std::vector<Polyline>& lines, int hex_ref, int line_ref) {
+  if (io::format_from_extension(out) == io::Mesh_format::vtk) return io::write_vtk(out, mesh, arrays, lines);
+  const auto as_refs = [](const std::vector<double>& v) { return std::vector<std::int64_t>(v.begin(), v.end()); };
+  io::Medit_extras extras;
+  if (hex_ref >= 0) extras.hex_refs = as_refs(arrays[hex_ref].hex_values);
+  extras.lines = lines;
+  if (line_ref >= 0) extras.line_refs = as_refs(arrays[line_ref].line_values);
+  io::write_medit(out, mesh, extras);
+}
+
 /// Hexes with their scaled Jacobian, and singular curves as poly-lines with
-/// their valence and kind, for ParaView.
-void write_info_vtk(const std::string& out, const Hex_mesh& mesh, const Mesh_info& m) {
+/// their valence and kind (MEDIT: curves as Edges, ref = valence).
+void write_info_output(const std::string& out, const Hex_mesh& mesh, const Mesh_info& m) {
   std::vector<Polyline> lines;
   io::Cell_array sj{"scaled_jacobian", m.scaled_jacobian, {}};
   io::Cell_array valence{"valence", std::vector<double>(mesh.hexes.size(), 0), {}};
@@ -132,24 +158,7 @@ void write_info_vtk(const std::string& out, const Hex_mesh& mesh, const Mesh_inf
     valence.line_values.push_back(c.valence);
     boundary.line_values.push_back(c.boundary ? 1 : 0);
   }
-  io::write_vtk(out, mesh, {sj, valence, boundary}, lines);
-}
-
-/// A hex map touches about 1.4 KB per hex of fresh memory; on this kind of
-/// machine the page faults cost more than building the darts (4.6 vs 1.2 us
-/// per hex for 1M hexes).  glibc backs its heap with transparent huge pages
-/// when the tunable glibc.malloc.hugetlb=1 is set, which it reads only at
-/// start-up: so the tool re-executes itself once with it set.  Set
-/// HEXCMAP_NO_HUGEPAGES=1 to opt out; if the re-exec fails, it runs as is.
-void request_transparent_huge_pages(char** argv) {
-  if (std::getenv("HEXCMAP_NO_HUGEPAGES") || std::getenv("HEXCMAP_REEXECUTED")) return;
-  std::string tunables = std::getenv("GLIBC_TUNABLES") ? std::getenv("GLIBC_TUNABLES") : "";
-  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
-  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
-  ::setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
-  ::setenv("HEXCMAP_REEXECUTED", "1", 1);
-  ::execv("/proc/self/exe", argv);
-  ::unsetenv("HEXCMAP_REEXECUTED");  // exec failed: carry on without
+  write_annotated(out, mesh, {sj, valence, boundary}, lines, -1, 1);
 }
 
 Json base_complex_json(const std::string& path, const Loaded& l, const Base_complex_info& b) {
@@ -190,8 +199,9 @@ void print_base_complex(std::ostream& o, const std::string& path, const Loaded& 
 }
 
 /// Hexes with `component` and `block` arrays, B-edges as lines with
-/// `singular` and `valence`: in ParaView the blocks show coloured.
-void write_base_complex_vtk(const std::string& out, const Hex_mesh& mesh, const Base_complex_info& b) {
+/// `singular` and `valence`: in ParaView the blocks show coloured (MEDIT:
+/// hex ref = component, B-edges as Edges with ref = valence).
+void write_base_complex_output(const std::string& out, const Hex_mesh& mesh, const Base_complex_info& b) {
   auto as_double = [](const std::vector<std::uint32_t>& v) { return std::vector<double>(v.begin(), v.end()); };
   io::Cell_array component{"component", as_double(b.hex_component), {}};
   io::Cell_array block{"block", as_double(b.hex_block), {}};
@@ -205,7 +215,7 @@ void write_base_complex_vtk(const std::string& out, const Hex_mesh& mesh, const 
     singular.line_values.push_back(e.singular ? 1 : 0);
     valence.line_values.push_back(e.valence);
   }
-  io::write_vtk(out, mesh, {component, block, singular, valence}, lines);
+  write_annotated(out, mesh, {component, block, singular, valence}, lines, 0, 3);
 }
 
 Json sheets_json(const std::string& path, const Sheets_info& s) {
@@ -274,6 +284,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
                      {"components_after", s.components_after}});
   j["steps"] = steps;
   j["stopped"] = r.stopped;
+  j["warnings"] = r.warnings;
   j["rolled_back"] = r.rolled_back;
   j["kept_stretched"] = r.kept_stretched;
   j["polished"] = r.polished;
@@ -286,6 +297,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
 void print_align(std::ostream& o, const std::string& in, const std::string& out, const Align_options& opt,
                  const Align_report& r) {
   o << in << " -> " << out << " (" << (opt.search ? "search" : "greedy") << " order)\n";
+  for (const auto& w : r.warnings) o << "  warning: " << w << "\n";
   o << "  hexes " << r.hexes_before << " -> " << r.hexes_after;
   if (r.sheets_split) o << " (" << r.hexes_after_removals << " after the removals, " << r.sheets_split << " sheets split)";
   o << "; candidates " << r.candidates_at_start
@@ -310,71 +322,186 @@ void print_align(std::ostream& o, const std::string& in, const std::string& out,
     << fixed(r.seconds_geometry, 2) << " s, refinement " << fixed(r.seconds_refinement, 2) << " s)\n";
 }
 
+/// The exit codes (see the top of this file).
+enum Exit : int { ok = 0, bad_input = 1, usage = 2, internal = 3, refused = 4 };
+
+const char* const report_hint =
+    "; this is a fault of hexcmap, not of the input: please report it with the input file and the command line";
+
+/// The options every command that reads a mesh has.
+struct Reading {
+  std::string in;
+  bool json = false, progress = false, split_nonmanifold = false;
+  io::Read_limits limits;
+  std::uint64_t max_input_mib = io::Read_limits{}.max_bytes >> 20;
+};
+
 /// A subcommand reading one mesh, with the options every such command has.
-CLI::App* mesh_command(CLI::App& app, const char* name, const char* what, std::string& in,
-                       bool& json, bool& progress) {
+CLI::App* mesh_command(CLI::App& app, const char* name, const char* what, Reading& r) {
   auto* c = app.add_subcommand(name, what);
-  c->add_option("MESH", in, "input mesh (.mesh or .vtk)")->required();
-  c->add_flag("--json", json, "print JSON instead of text");
-  c->add_flag("--progress", progress, "print each stage on stderr as it starts");
+  c->add_option("MESH", r.in, "input mesh (.mesh or .vtk)")->required();
+  c->add_flag("--json", r.json, "print JSON instead of text");
+  c->add_flag("--progress", r.progress, "print each stage on stderr as it starts");
+  c->add_option("--max-input-mib", r.max_input_mib, "refuse an input file larger than this many MiB (default 4096)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  c->add_option("--max-input-tokens", r.limits.max_tokens,
+                "refuse an input whose sections declare more numbers than this (default 2^30)")
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
+  c->add_flag("--split-nonmanifold", r.split_nonmanifold,
+              "read a non-manifold mesh as the 3-map does: a pinched vertex or edge becomes one copy per fan of "
+              "hexes (with a warning listing them), instead of an error");
   return c;
 }
 
 /// Prints the JSON or the text of a report; a non-empty `failure` goes to
-/// stderr and makes the exit status 1.
+/// stderr and gives the exit status `code`.
 int report(bool json, const Json& j, const std::function<void(std::ostream&)>& text,
-           const std::string& failure) {
+           const std::string& failure, Exit code = internal) {
   if (json)
     std::cout << j.dump(2) << "\n";
   else
     text(std::cout);
-  if (failure.empty()) return 0;
-  std::cerr << "hexcmap: " << failure << "\n";
-  return 1;
+  if (failure.empty()) return ok;
+  std::cerr << "hexcmap: " << failure << (code == internal ? report_hint : "") << "\n";
+  return code;
+}
+
+/// A finite number in [lo, hi] (CLI::Range lets NaN through).
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "not a number: " + text;
+        } catch (const std::exception&) {
+          return "not a number: " + text;
+        }
+        if (!std::isfinite(v) || v < lo || v > hi)
+          return "must be a finite number in [" + fixed(lo, 2) + ", " + (std::isinf(hi) ? "inf" : fixed(hi, 2)) +
+                 "], not " + text;
+        return {};
+      },
+      "FINITE in [" + fixed(lo, 0) + ", " + (std::isinf(hi) ? std::string("inf") : fixed(hi, 0)) + "]");
+}
+
+/// A whole number in [lo, hi], written in digits (CLI11 would let a number
+/// beyond the type's range through).
+CLI::Validator whole_in(std::int64_t lo, std::int64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        std::int64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec == std::errc::result_out_of_range) return "out of range: " + text;
+        if (ec != std::errc{} || end != text.data() + text.size()) return "not a whole number: " + text;
+        if (v < lo || v > hi) return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + text;
+        return {};
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+/// The output rules, for every command, before any work: the format follows
+/// the extension (.mesh or .vtk); the directory must take a new file; an
+/// output must not be an input or another output unless --force.
+int check_outputs(const std::vector<std::string>& inputs, const std::vector<std::pair<std::string, const char*>>& outputs,
+                  bool force) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [path, what] = outputs[i];
+    if (const std::string problem = io::output_problem(path); !problem.empty()) {
+      std::cerr << "hexcmap: cannot write " << what << " '" << path << "': " << problem << "\n";
+      return usage;
+    }
+    if (force) continue;
+    for (const auto& in : inputs)
+      if (io::same_file(path, in)) {
+        std::cerr << "hexcmap: " << what << " '" << path << "' is the input '" << in
+                  << "'; give another name, or --force to replace it\n";
+        return usage;
+      }
+    for (std::size_t k = 0; k < i; ++k)
+      if (io::same_file(path, outputs[k].first)) {
+        std::cerr << "hexcmap: " << what << " '" << path << "' is also " << outputs[k].second
+                  << "; give another name, or --force to write the second over the first\n";
+        return usage;
+      }
+  }
+  return ok;
+}
+
+const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "convert", "generate"};
+
+/// The most hexes `generate` writes: its arrays and file stay within a few GB.
+constexpr double max_generated_hexes = 1e8;
+
+/// Hexes a generator would make (an upper bound), in double so that nothing wraps.
+double generated_hexes(const std::string& kind, const std::vector<int>& n) {
+  const double a = n[0], b = n[1], c = n[2];
+  if (kind == "pillow-pair") return 2 * (2 * a + 3) * (a + 2) * (b + c + 2);
+  return a * b * c;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  request_transparent_huge_pages(argv);
+  io::remove_temporaries_on_signals();
+  // CLI11 says "A subcommand is required" for an unknown one: name it.
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(subcommands.begin(), subcommands.end(), argv[1]) == subcommands.end()) {
+    std::cerr << "hexcmap: unknown subcommand '" << argv[1] << "' (one of:";
+    for (const auto& c : subcommands) std::cerr << " " << c;
+    std::cerr << "; hexcmap --help lists them)\n";
+    return usage;
+  }
   CLI::App app{"hexcmap: hex-mesh structure toolkit (Gao, Deng, Chen 2015)"};
   app.require_subcommand(1);
-  bool json = false, progress = false;
-  std::string in, out;
+  Reading rd;
+  std::string out;
+  bool force = false;
+  const auto add_force = [&force](CLI::App* c) {
+    c->add_flag("--force", force, "write an output even over an input or another output");
+  };
 
-  auto* info = mesh_command(app, "info", "singularity structure, topology and quality of a hex mesh",
-                            in, json, progress);
-  info->add_option("-o,--output", out, "also write a VTK file: hexes with scaled_jacobian, "
-                                       "singular curves as lines with valence");
+  auto* info = mesh_command(app, "info", "singularity structure, topology and quality of a hex mesh", rd);
+  info->add_option("-o,--output", out, "also write the mesh with its singular curves: .vtk with a scaled_jacobian "
+                                       "array and the curves as lines with valence; .mesh with the curves as Edges "
+                                       "(ref = valence)");
+  add_force(info);
 
   auto* base = mesh_command(app, "base-complex",
-                            "the base-complex (§3.2): nodes, edges, faces, components, blocks", in, json,
-                            progress);
-  base->add_option("-o,--output", out, "also write a VTK file: hexes with component / block, "
-                                       "B-edges as lines with singular / valence");
+                            "the base-complex (§3.2): nodes, edges, faces, components, blocks", rd);
+  base->add_option("-o,--output", out, "also write the mesh with its base-complex: .vtk with component / block "
+                                       "arrays and B-edges as lines with singular / valence; .mesh with ref = "
+                                       "component and B-edges as Edges (ref = valence)");
+  add_force(base);
 
   double alpha = 6.0;
   auto* sheets = mesh_command(app, "sheets",
-                              "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)",
-                              in, json, progress);
-  sheets->add_option("--alpha", alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
+                              "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)", rd);
+  sheets->add_option("--alpha", alpha, "weight of the width in W = A + alpha T^2 + N (default 6)")
+      ->check(finite_in(0, HUGE_VAL));
 
   Align_options align_options;
   std::string order = "greedy", paraview;
   bool no_optimize = false;
+  std::int64_t max_removals = -1, beam = 1, budget = 400, target_hexes = 0;
   auto* align_cmd = mesh_command(app, "align",
                                  "remove misaligned singularities (§4) and write the aligned mesh, with the "
                                  "paper's Table 1 row",
-                                 in, json, progress);
+                                 rd);
   align_cmd->add_option("-o,--output", out, "aligned mesh (.mesh or .vtk)")->required();
-  align_cmd->add_option("-p", align_options.max_removals, "remove at most N candidates (default: all)");
-  align_cmd->add_option("--alpha", align_options.alpha, "weight of the width in W = A + alpha T^2 + N (default 6)");
+  align_cmd->add_option("-p", max_removals, "remove at most N candidates (default: all)")
+      ->check(whole_in(0, std::numeric_limits<std::int64_t>::max()));
+  align_cmd->add_option("--alpha", align_options.alpha, "weight of the width in W = A + alpha T^2 + N (default 6)")
+      ->check(finite_in(0, HUGE_VAL));
   align_cmd->add_option("--order", order, "greedy (by W, the paper) or search (beam over removal orders, never worse than greedy; backs off a removal that leaves hexes inverted)")
       ->check(CLI::IsMember({"greedy", "search"}));
-  align_cmd->add_option("--beam", align_options.beam_width, "beam width of --order search (default 1)");
-  align_cmd->add_option("--budget", align_options.max_collapses, "trial collapses of --order search (default 400)");
+  align_cmd->add_option("--beam", beam, "beam width of --order search (default 1)")->check(whole_in(1, 1000000));
+  align_cmd->add_option("--budget", budget, "trial collapses of --order search (default 400)")
+      ->check(whole_in(1, 100000000));
   align_cmd->add_option("--feature-angle", align_options.feature_angle,
-                        "dihedral angle (degrees) above which a boundary edge is a feature (default 35)");
+                        "dihedral angle (degrees) above which a boundary edge is a feature (default 35)")
+      ->check(finite_in(0, 180));
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
   bool no_refine = false, no_polish = false;
   align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
@@ -386,7 +513,7 @@ int main(int argc, char** argv) {
   align_cmd->add_option("--removal-sj-floor", align_options.removal_sj_floor,
                         "greedy: also roll back a removal after which the geometry step leaves the scaled Jacobian "
                         "min below X (default 0: only a removal that leaves hexes inverted)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_in(0, 1));
   align_cmd->add_flag("--retry-stretched", align_options.retry_stretched,
                       "greedy: before rolling a removal back, do it again with the stretched placement (the blocks "
                       "beside the sheet fill its layers) and keep it if the geometry step then passes");
@@ -394,14 +521,19 @@ int main(int argc, char** argv) {
                         "greedy: the geometry step after a removal moves only the vertices within N rings of hexes "
                         "of the hexes it changed (default 12; -1: every vertex)")
       ->check(CLI::Range(-1, 1000000));
-  align_cmd->add_option("--target-hexes", align_options.target_hexes,
-                        "hex count the refinement aims at when it runs (default: the input's)");
-  align_cmd->add_option("--paraview", paraview, "also write a VTK file of the output: hexes with component / block, "
-                                                "B-edges as lines with singular / valence");
+  align_cmd->add_option("--target-hexes", target_hexes,
+                        "hex count the refinement aims at when it runs (default: the input's)")
+      ->check(whole_in(1, 1000000000));
+  align_cmd->add_option("--paraview", paraview, "also write the output with its base-complex (.vtk: component / "
+                                                "block arrays, B-edges as lines; .mesh: ref = component)");
+  add_force(align_cmd);
 
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
-  convert->add_option("IN", in, "input mesh")->required();
+  convert->add_option("IN", rd.in, "input mesh")->required();
   convert->add_option("OUT", out, "output mesh (.mesh or .vtk)")->required();
+  convert->add_option("--max-input-mib", rd.max_input_mib, "refuse an input file larger than this many MiB (default 4096)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  add_force(convert);
 
   std::string kind;
   std::vector<int> sizes;
@@ -413,56 +545,107 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"grid", "column", "torus", "pillow-pair"}));
   gen->add_option("SIZES", sizes, "three sizes")->required()->expected(3);
   gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
+  add_force(gen);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? ok : usage;
+  }
+  rd.limits.max_bytes = rd.max_input_mib << 20;
+
+  // Every output is checked before any work.
+  std::vector<std::pair<std::string, const char*>> outputs;
+  if (!out.empty()) outputs.emplace_back(out, "the output");
+  if (!paraview.empty()) outputs.emplace_back(paraview, "the --paraview output");
+  const std::vector<std::string> inputs = *gen ? std::vector<std::string>{} : std::vector<std::string>{rd.in};
+  if (const int code = check_outputs(inputs, outputs, force); code != ok) return code;
+
+  if (*align_cmd) {
+    for (const auto& [given, flag] : {std::pair{align_options.removal_sj_floor > 0, "--removal-sj-floor"},
+                                       std::pair{align_options.retry_stretched, "--retry-stretched"},
+                                       std::pair{align_cmd->count("--geometry-rings") > 0, "--geometry-rings"}})
+      if (given && (order == "search" || geometry_once || no_optimize)) {
+        std::cerr << "hexcmap: " << flag
+                  << " applies to the greedy order with the geometry step after each removal; not with "
+                  << (order == "search" ? "--order search" : geometry_once ? "--geometry-once" : "--no-optimize")
+                  << "\n";
+        return usage;
+      }
+    for (const char* flag : {"--beam", "--budget"})
+      if (align_cmd->count(flag) > 0 && order != "search") {
+        std::cerr << "hexcmap: " << flag << " applies to --order search only\n";
+        return usage;
+      }
+    if (align_cmd->count("--target-hexes") > 0 && no_refine) {
+      std::cerr << "hexcmap: --target-hexes is the refinement's target; not with --no-refine\n";
+      return usage;
+    }
+    if (max_removals >= 0) align_options.max_removals = static_cast<std::size_t>(max_removals);
+    align_options.beam_width = static_cast<std::size_t>(beam);
+    align_options.max_collapses = static_cast<std::size_t>(budget);
+    align_options.target_hexes = static_cast<std::size_t>(target_hexes);
+    align_options.search = order == "search";
+    align_options.optimize = !no_optimize;
+    align_options.refine = !no_refine;
+    align_options.polish = !no_polish;
+    align_options.check_each_removal = !geometry_once;
+    if (const std::string problem = align_options_problem(align_options); !problem.empty()) {
+      std::cerr << "hexcmap: align: " << problem << "\n";
+      return usage;
+    }
   }
 
-  try {
-    if (*gen) {
+  if (*gen) {
+    const double hexes = generated_hexes(kind, sizes);
+    if (hexes > max_generated_hexes) {
+      std::cerr << "hexcmap: generate " << kind << " " << sizes[0] << " " << sizes[1] << " " << sizes[2] << ": about "
+                << fixed(hexes, 0) << " hexes, more than the " << fixed(max_generated_hexes, 0)
+                << " generate writes\n";
+      return usage;
+    }
+    try {
       const Hex_mesh m = kind == "grid"     ? generate::grid(sizes[0], sizes[1], sizes[2])
                          : kind == "column" ? generate::singular_column(sizes[0], sizes[1], sizes[2])
                          : kind == "torus"  ? generate::singular_torus(sizes[0], sizes[1], sizes[2])
                                             : generate::offset_pillow_pair(sizes[0], sizes[1], sizes[2]);
       io::write_mesh(out, m);
-      std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size()
-                << " hexes\n";
-      return 0;
+      std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size() << " hexes\n";
+      return ok;
+    } catch (const std::invalid_argument& e) {  // a size out of the generator's range
+      std::cerr << "hexcmap: generate: " << e.what() << "\n";
+      return usage;
+    } catch (const io::Output_error& e) {
+      std::cerr << "hexcmap: " << e.what() << "\n";
+      return refused;
     }
-    Loaded l = load(in);
+  }
+
+  const std::string& in = rd.in;
+  const bool json = rd.json;
+  try {
+    Loaded l = load(in, rd.limits);
+    if (rd.split_nonmanifold)
+      if (const Split_report split = split_nonmanifold(l.mesh); split.changed()) {
+        l.read.warnings.push_back(split.summary());
+        if (*align_cmd) std::cerr << "hexcmap: warning: " << split.summary() << "\n";
+      }
     if (*convert) {
       // Check first: never write a mesh that hexcmap could not read back.
       for (const auto& w : check_hex_mesh(l.mesh)) std::cerr << "hexcmap: warning: " << w << "\n";
       io::write_mesh(out, l.mesh);
       std::cout << "wrote " << out << ": " << l.mesh.points.size() << " vertices, "
                 << l.mesh.hexes.size() << " hexes\n";
-      return 0;
+      return ok;
     }
-    const bool show = progress || l.mesh.hexes.size() > 200000;
+    const bool show = rd.progress || l.mesh.hexes.size() > 200000;
     const auto t0 = std::chrono::steady_clock::now();
     if (show) std::cerr << "[hexcmap] read " << in << " in " << fixed(l.seconds, 2) << " s\n";
     const Stage_callback announce = [&](const std::string& stage) {
       if (show) std::cerr << "[hexcmap] " << stage << " ... (" << fixed(seconds_since(t0), 2) << " s)\n";
     };
     if (*align_cmd) {
-      for (const auto& [given, flag] : {std::pair{align_options.removal_sj_floor > 0, "--removal-sj-floor"},
-                                         std::pair{align_options.retry_stretched, "--retry-stretched"},
-                                         std::pair{align_cmd->count("--geometry-rings") > 0, "--geometry-rings"}})
-        if (given && (order == "search" || geometry_once || no_optimize)) {
-          std::cerr << "hexcmap: " << flag
-                    << " applies to the greedy order with the geometry step after each removal; not with "
-                    << (order == "search" ? "--order search" : geometry_once ? "--geometry-once" : "--no-optimize")
-                    << "\n";
-          return 2;
-        }
-      align_options.search = order == "search";
-      align_options.optimize = !no_optimize;
-      align_options.refine = !no_refine;
-      align_options.polish = !no_polish;
-      align_options.check_each_removal = !geometry_once;
       align_options.stage = [&](const std::string& stage) { announce(stage); };
       align_options.progress = [&](const Align_step& s) {
         std::cerr << "[hexcmap] removal " << s.removal << ": width " << s.width << ", W " << fixed(s.weight, 0)
@@ -471,18 +654,17 @@ int main(int argc, char** argv) {
       };
       Hex_mesh aligned;
       const Align_report r = align(l.mesh, aligned, align_options);
+      const auto text = [&](std::ostream& o) { print_align(o, in, out, align_options, r); };
       if (!r.singularity_preserved || !r.components_confirmed)  // never write what the checks refuse
-        return report(json, align_json(in, out, align_options, r),
-                      [&](std::ostream& o) { print_align(o, in, out, align_options, r); },
+        return report(json, align_json(in, out, align_options, r), text,
                       in + ": the output failed its checks (singularity kept: " +
                           (r.singularity_preserved ? "yes" : "no") + ", components confirmed: " +
                           (r.components_confirmed ? "yes" : "no") + "); nothing written");
       io::write_mesh(out, aligned);
-      if (!paraview.empty()) write_base_complex_vtk(paraview, aligned, analyze_base_complex(aligned));
+      if (!paraview.empty()) write_base_complex_output(paraview, aligned, analyze_base_complex(aligned));
       if (r.sj_after.inverted > 0)
         std::cerr << "hexcmap: warning: " << r.sj_after.inverted << " inverted hexes left in " << out << "\n";
-      return report(json, align_json(in, out, align_options, r),
-                    [&](std::ostream& o) { print_align(o, in, out, align_options, r); }, "");
+      return report(json, align_json(in, out, align_options, r), text, "");
     }
     if (*sheets) {
       const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);
@@ -491,22 +673,36 @@ int main(int argc, char** argv) {
     }
     if (*base) {
       const Base_complex_info b = analyze_base_complex(l.mesh, announce);
-      if (!out.empty()) write_base_complex_vtk(out, l.mesh, b);
-      return report(json, base_complex_json(in, l, b),
-                    [&](std::ostream& o) { print_base_complex(o, in, l, b); },
-                    b.valid ? "" : in + ": base-complex invariant failed: " + b.validity);
+      if (!b.valid) {  // say so, and write nothing
+        return report(json, base_complex_json(in, l, b), [&](std::ostream& o) { print_base_complex(o, in, l, b); },
+                      in + ": base-complex invariant failed: " + b.validity + (out.empty() ? "" : "; nothing written"));
+      }
+      if (!out.empty()) write_base_complex_output(out, l.mesh, b);
+      return report(json, base_complex_json(in, l, b), [&](std::ostream& o) { print_base_complex(o, in, l, b); }, "");
     }
     const Mesh_info m = analyze_mesh(l.mesh, announce);
-    if (!out.empty()) write_info_vtk(out, l.mesh, m);
-    return report(json, info_json(in, l, m), [&](std::ostream& o) { print_info(o, in, l, m); },
-                  m.valid ? "" : in + ": invalid map: " + m.validity);
+    if (!m.valid)
+      return report(json, info_json(in, l, m), [&](std::ostream& o) { print_info(o, in, l, m); },
+                    in + ": invalid map: " + m.validity + (out.empty() ? "" : "; nothing written"));
+    if (!out.empty()) write_info_output(out, l.mesh, m);
+    return report(json, info_json(in, l, m), [&](std::ostream& o) { print_info(o, in, l, m); }, "");
   } catch (const io::Input_error& e) {
     std::cerr << "hexcmap: " << e.what() << "\n";
+    return bad_input;
   } catch (const Build_error& e) {
-    std::cerr << "hexcmap: " << in << ": " << e.what()
-              << " (hex and vertex ids count from 0 in file order)\n";
-  } catch (const std::exception& e) {
+    std::cerr << "hexcmap: " << in << ": " << e.what() << " (hex and vertex ids count from 0 in file order)\n";
+    return bad_input;
+  } catch (const Internal_error& e) {
+    std::cerr << "hexcmap: " << in << ": internal error: " << e.what() << report_hint << "\n";
+    return internal;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hexcmap: " << in << ": out of memory\n";
+    return refused;
+  } catch (const io::Output_error& e) {  // "cannot write 'X': ..."
     std::cerr << "hexcmap: " << e.what() << "\n";
+    return refused;
+  } catch (const std::exception& e) {
+    std::cerr << "hexcmap: " << in << ": internal error: " << e.what() << report_hint << "\n";
+    return internal;
   }
-  return 1;
 }

@@ -71,6 +71,26 @@ TEST(BoundarySurface, HausdorffSamplesBetweenVerticesAndCentroids) {
   EXPECT_EQ(sb.fine_samples(2).size(), boundary_quads(b).size() * 4 * 6);
 }
 
+TEST(BoundarySurface, TrianglesBothSurfacesHoldAreNotSampled) {
+  // A high-valence column: before, every sample near its axis visited every
+  // cap triangle (a valence-2000 column took 100 s); shared triangles are at
+  // distance 0 and are skipped, and the measure is unchanged.
+  const Hex_mesh m = generate::singular_column(40, 2, 3);
+  Hex_mesh moved = m;
+  moved.points[0][2] += 0.05;
+  const Boundary_surface a(m), b(m), c(moved);
+  EXPECT_TRUE(a.fine_samples(8, &b).empty());
+  EXPECT_EQ(hausdorff_halves(a, b).max(), 0.0);
+  const std::vector<Point3> changed = c.fine_samples(8, &a), all = c.fine_samples(8);
+  EXPECT_GT(changed.size(), 0u);
+  EXPECT_LT(changed.size() * 10, all.size());
+  double brute = 0;  // the measure over every sample of both surfaces
+  for (const Point3& p : all) brute = std::max(brute, a.distance(p));
+  for (const Point3& p : a.fine_samples(8)) brute = std::max(brute, c.distance(p));
+  EXPECT_GT(brute, 0.0);
+  EXPECT_EQ(hausdorff_halves(c, a).max(), brute);
+}
+
 TEST(BoundarySurface, HausdorffHalvesAreTheSerialMeasure) {
   // hausdorff_halves chains each query from the previous closest point and
   // splits the samples over threads; it must give exactly what one plain

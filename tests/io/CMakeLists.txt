@@ -7,6 +7,7 @@ endif()
 add_executable(test_io
   atomic_file_test.cpp
   datasets_test.cpp
+  guarantees_test.cpp
   medit_test.cpp
   read_mesh_test.cpp
   vtk_test.cpp

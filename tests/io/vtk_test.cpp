@@ -1,4 +1,5 @@
 // parse_vtk: ASCII and BINARY legacy files, cell filtering, and every rejected input.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -18,10 +19,13 @@ auto parsing(const std::string& bytes) {
 
 // ---- BINARY files, built byte by byte (big-endian) -------------------------
 
+namespace vtk::test {
 std::string be32(std::uint32_t v) {
   return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
           static_cast<char>(v)};
 }
+}  // namespace vtk::test
+using vtk::test::be32;
 std::string be64(std::uint64_t v) { return be32(static_cast<std::uint32_t>(v >> 32)) + be32(static_cast<std::uint32_t>(v)); }
 
 struct Binary_parts {
@@ -31,9 +35,19 @@ struct Binary_parts {
   std::vector<std::int32_t> types;
   std::string newline = "\n";
   std::string before_points;  // e.g. a FIELD block
+  bool little_endian = false;  // the fault of some writers
 };
 
 std::string binary_vtk(const Binary_parts& b) {
+  const auto be32 = [&b](std::uint32_t v) {
+    std::string w = vtk::test::be32(v);
+    if (b.little_endian) std::reverse(w.begin(), w.end());
+    return w;
+  };
+  const auto be64 = [&b, &be32](std::uint64_t v) {
+    return b.little_endian ? be32(static_cast<std::uint32_t>(v)) + be32(static_cast<std::uint32_t>(v >> 32))
+                           : be32(static_cast<std::uint32_t>(v >> 32)) + be32(static_cast<std::uint32_t>(v));
+  };
   std::string s = "# vtk DataFile Version 3.0\nbinary test\nBINARY\nDATASET UNSTRUCTURED_GRID\n";
   s += b.before_points;
   s += "POINTS " + std::to_string(b.points.size()) + (b.float32 ? " float" : " double") + b.newline;
@@ -104,6 +118,20 @@ TEST(Vtk, MislabelledEightNodeCellsAreHexesWithAWarning) {
   EXPECT_EQ(r.relabelled_hexes, 1u);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("tetra (type 10)"), std::string::npos) << r.warnings[0];
+}
+
+TEST(Vtk, EightNodeLinesPolygonsAndQuadraticQuadsAreNotHexes) {
+  // write_vtk writes singular curves as poly-lines (type 4); one of 8 points,
+  // an 8-gon (type 7) or a quadratic quad (type 23) must not become a hex.
+  for (const char* type : {"4", "7", "23", "2"}) {
+    std::string t = replace_once(two_hexes_vtk, "CELLS 2 18\n", "CELLS 3 27\n");
+    t = replace_once(t, "CELL_TYPES 2\n", "8 0 1 2 5 8 11 10 9\nCELL_TYPES 3\n");
+    t = replace_once(t, "12\n12\n", std::string("12\n12\n") + type + "\n");
+    Read_report r;
+    expect_two_hexes(parse(t, &r));
+    EXPECT_EQ(r.relabelled_hexes, 0u) << type;
+    EXPECT_EQ(r.skipped_cells, 1u) << type;
+  }
 }
 
 TEST(Vtk, VoxelsAreReorderedIntoHexOrder) {
@@ -186,6 +214,12 @@ TEST(Vtk, BinaryKeywordLinesMayEndWithCrLf) {
   Binary_parts b = binary_two_hexes();
   b.newline = "\r\n";
   expect_two_hexes(parse(binary_vtk(b)));
+}
+
+TEST(Vtk, LittleEndianBinaryIsNamedAsSuch) {
+  Binary_parts b = binary_two_hexes();
+  b.little_endian = true;
+  EXPECT_TRUE(fails_with(parsing(binary_vtk(b)), {"t.vtk: CELLS", "134217728", "read little-endian it is 8"}));
 }
 
 TEST(Vtk, BinaryMislabelledAndFieldBlock) {
@@ -339,7 +373,7 @@ TEST(VtkError, NoHexahedra) {
   std::string t = replace_once(two_hexes_vtk, "CELLS 2 18\n8 0 1 4 3 6 7 10 9\n8 1 2 5 4 7 8 11 10\n",
                                "CELLS 1 5\n4 0 1 4 3\n");
   t = replace_once(t, "CELL_TYPES 2\n12\n12\n", "CELL_TYPES 1\n9\n");
-  EXPECT_TRUE(fails_with(parsing(t), {"t.vtk: no hexahedra: none of the 1 cells has 8 nodes"}));
+  EXPECT_TRUE(fails_with(parsing(t), {"t.vtk: no hexahedra: none of the 1 cells has 8 nodes and a volume type"}));
 }
 
 TEST(VtkError, UnknownCellType) {

@@ -8,13 +8,14 @@
 namespace hexcmap::io::test {
 namespace {
 
-// Doubles whose shortest decimal form is long, tiny, huge, negative zero.
+// Doubles whose shortest decimal form is long, tiny, huge (the largest the
+// readers accept), negative zero.
 Hex_mesh awkward_mesh() {
   Hex_mesh m = two_hexes();
   m.points[0] = {0.1, 1.0 / 3.0, -0.0};
-  m.points[1] = {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
+  m.points[1] = {std::numeric_limits<double>::denorm_min(), std::nextafter(1e30, 0.0),
                  -std::numeric_limits<double>::min()};
-  m.points[2] = {3.141592653589793, -2.718281828459045e-300, 1e22};
+  m.points[2] = {3.141592653589793, -2.718281828459045e-300, -1e30};
   m.points[5] = {std::nextafter(1.0, 2.0), 123456789.123456789, -7.0e-5};
   return m;
 }

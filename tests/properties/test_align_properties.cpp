@@ -8,6 +8,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -219,6 +220,7 @@ RC_GTEST_PROP(AlignProperties, TheGeometryStepMovesOnlyTheRegionTheRemovalChange
   o.geometry_rings = *rc::gen::inRange(0, 3);
   Align_options raw = o;
   raw.optimize = false;
+  raw.geometry_rings = Align_options{}.geometry_rings;  // no geometry step: the rings do not apply
   Hex_mesh collapsed, out;
   const Align_report c = align(m, collapsed, raw);
   const Align_report r = align(m, out, o);
@@ -231,6 +233,29 @@ RC_GTEST_PROP(AlignProperties, TheGeometryStepMovesOnlyTheRegionTheRemovalChange
   RC_ASSERT(moved_outside(out, collapsed, region) == 0u);
   RC_TAG(std::count(region.begin(), region.end(), 1) < static_cast<long>(region.size()) ? "some vertices held"
                                                                                       : "every vertex free");
+}
+
+TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
+  EXPECT_EQ(align_options_problem(Align_options{}), "");
+  const auto problem = [](auto change) {
+    Align_options o;
+    change(o);
+    return align_options_problem(o);
+  };
+  EXPECT_NE(problem([](Align_options& o) { o.alpha = std::nan(""); }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.alpha = -5; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.feature_angle = 999; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.removal_sj_floor = std::nan(""); }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.beam_width = 0; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.beam_width = 3; }), "");  // without search
+  EXPECT_EQ(problem([](Align_options& o) { o.beam_width = 3, o.search = true; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.target_hexes = 10, o.refine = false; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.retry_stretched = true, o.search = true; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.geometry_rings = 3, o.optimize = false; }), "");
+  Align_options bad;
+  bad.alpha = std::numeric_limits<double>::infinity();
+  Hex_mesh out;
+  EXPECT_THROW(align(generate::grid(1, 1, 1), out, bad), std::invalid_argument);
 }
 
 TEST(Align, TheGeometryStepMovesEveryVertexWithNegativeRings) {

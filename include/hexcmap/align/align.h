@@ -127,10 +127,23 @@ struct Align_report {
   std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
   std::size_t kept_stretched = 0;  ///< step 2': removals kept on their retry_stretched retry
   bool polished = false;           ///< step 3c's result was kept
+  std::vector<std::string> warnings;  ///< the input's repairs (e.g. a wholly mirrored mesh re-oriented)
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
 
+/// Why `options` cannot run, or "" when they can: a value out of its range
+/// (alpha and the targets finite, feature_angle in [0, 180], removal_sj_floor
+/// in [0, 1], beam_width and max_collapses >= 1, min_stretch >= 1), or an
+/// option set for a mode it does not apply to (beam_width / max_collapses
+/// without search; target_hexes without refine; removal_sj_floor,
+/// retry_stretched and a geometry_rings other than the default outside the
+/// greedy order with optimize and check_each_removal).
+std::string align_options_problem(const Align_options& options);
+
+/// The input's scaled Jacobian (report.sj_before) is measured after a wholly
+/// mirrored input is re-oriented (report.warnings says so), as `info` does.
 /// \pre `input` builds (build_hex_map throws Build_error otherwise)
+/// \throws std::invalid_argument when align_options_problem(options) is not "".
 /// \post `output` builds; report.singularity_preserved and
 ///       report.components_confirmed say whether the checks of step 4 hold
 ///       (they do unless there is a bug: each collapse checks the same).

@@ -56,8 +56,10 @@ class Boundary_surface {
   /// centroids alone miss where two surfaces part between them (on Fandisk's
   /// alignment, 0.0053 of the diagonal where the distance is 0.0090); they
   /// are the grid of 1 step (each triangle's corners), with repeats.
+  /// With `except`, the triangles `except` also holds (the same three
+  /// points) are left out: their samples are at distance 0 from it.
   /// \pre steps >= 1
-  std::vector<Point3> fine_samples(int steps) const;
+  std::vector<Point3> fine_samples(int steps, const Boundary_surface* except = nullptr) const;
 
  private:
   struct Tree;
@@ -77,7 +79,8 @@ struct Hausdorff_steps {
 };
 
 /// The two halves of the sampled Hausdorff distance between surfaces a and
-/// b (each one's fine_samples(steps) against the other's triangles), not
+/// b (each one's fine_samples(steps, other) against the other's triangles:
+/// the triangles both hold are skipped, being at distance 0), not
 /// scaled, and the sample of b farthest from a (the first of them, in
 /// fine_samples() order).
 struct Hausdorff_halves {

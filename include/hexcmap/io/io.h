@@ -5,6 +5,8 @@
 #include "hexcmap/io/hex_mesh.h"
 #include "hexcmap/io/input_error.h"
 #include "hexcmap/io/medit.h"
+#include "hexcmap/io/output_path.h"
+#include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_mesh.h"
 #include "hexcmap/io/read_report.h"
 #include "hexcmap/io/vtk.h"

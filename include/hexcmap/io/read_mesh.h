@@ -4,6 +4,7 @@
 #include <string>
 
 #include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_report.h"
 
 namespace hexcmap::io {
@@ -15,14 +16,19 @@ namespace hexcmap::io {
 /// read (a mapped file that shrinks raises SIGBUS); hexcmap's own writers
 /// replace files by rename, which is safe.
 ///
+/// A stream (a pipe, a device) is read in chunks: its first 64 KiB are checked
+/// against the format's start (check_medit_start / check_vtk_start) before it
+/// is read on, and it is never buffered beyond limits.max_bytes.
+///
 /// \post as parse_medit / parse_vtk; error messages name `path`.
 /// \throws Input_error "unknown format" for other extensions, "cannot open"
-///         for a missing or unreadable file, "empty file", and whatever the
-///         parser throws.
-Hex_mesh read_mesh(const std::string& path, Read_report* report = nullptr);
+///         for a missing or unreadable file, "empty file", a file or stream
+///         larger than limits.max_bytes, "out of memory while reading" (for a
+///         std::bad_alloc), and whatever the parser throws.
+Hex_mesh read_mesh(const std::string& path, Read_report* report = nullptr, const Read_limits& limits = {});
 
 /// Writes `mesh` as write_medit (.mesh) or write_vtk (.vtk, no cell data).
-/// \throws std::runtime_error naming `path` for other extensions or when the
+/// \throws Output_error (atomic_file.h) naming `path` for other extensions or when the
 ///         file cannot be written; `path` is then untouched.
 void write_mesh(const std::string& path, const Hex_mesh& mesh);
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_report.h"
 
 namespace hexcmap::io {
@@ -21,10 +22,14 @@ namespace hexcmap::io {
 /// whitespace.  BINARY data is big-endian (float32 / float64 points, int32
 /// cells and types) and starts after the newline ending its keyword line.
 ///
-/// Cells: type 12 with 8 nodes is a hex; any other type with 8 nodes is taken
-/// as a hex too and counted in report->relabelled_hexes (a VTK_VOXEL, type 11,
-/// is reordered into hex order first); all other cells are skipped and counted
-/// in report->skipped_cells.  Each repair adds a line to report->warnings.
+/// Cells: type 12 with 8 nodes is a hex.  An 8-node voxel (type 11, reordered
+/// into hex order) or an 8-node cell of a linear 3D type whose node count is
+/// fixed and not 8 (tetra 10, wedge 13, pyramid 14, prisms 15 and 16: a
+/// writer's mislabelled hex) is taken as a hex and counted in
+/// report->relabelled_hexes.  All other cells, among them 8-node poly-lines
+/// (type 4, as write_vtk writes singular curves), polygons and quadratic quads
+/// (type 23), are skipped and counted in report->skipped_cells.  Each repair
+/// adds a line to report->warnings.
 ///
 /// \param name    file name used in error messages.
 /// \param report  if not null, reset and then filled (format "vtk-ascii" or
@@ -36,11 +41,18 @@ namespace hexcmap::io {
 ///         types, cell records that do not add up to the CELLS size, type 12
 ///         with a node count other than 8, an unknown cell type, truncated
 ///         sections, non-numeric tokens, negative or oversized counts,
-///         out-of-range ids, non-finite coordinates, a hex repeating a vertex,
-///         no hexes.  Nothing else is thrown except std::bad_alloc; memory use
+///         out-of-range ids, non-finite coordinates or beyond +-1e30, a hex
+///         repeating a vertex, more declared numbers than limits.max_tokens,
+///         no hexes; a BINARY node count that reads plausibly in the other
+///         byte order says the file is probably little-endian.  Nothing else is thrown except std::bad_alloc; memory use
 ///         is bounded by a small multiple of bytes.size().
 Hex_mesh parse_vtk(std::string_view bytes, const std::string& name,
-                   Read_report* report = nullptr);
+                   Read_report* report = nullptr, const Read_limits& limits = {});
+
+/// Throws the Input_error parse_vtk throws for a first line that is not a
+/// legacy VTK header, if the first bytes of a file show it (a prefix holding
+/// the first line, or 256 bytes with no newline).
+void check_vtk_start(std::string_view start, const std::string& name);
 
 /// One CELL_DATA scalar array for write_vtk: a value per hex, then optionally
 /// a value per polyline.
@@ -62,7 +74,7 @@ struct Cell_array {
 ///      name is non-empty without whitespace.  Checked: std::invalid_argument.
 /// \post `path` holds the complete file, or, if an exception is thrown, `path`
 ///       is untouched (see Atomic_file).
-/// \throws std::runtime_error naming `path` if the file cannot be written.
+/// \throws Output_error (atomic_file.h) naming `path` if the file cannot be written.
 void write_vtk(const std::string& path, const Hex_mesh& mesh,
                const std::vector<Cell_array>& cell_data = {},
                const std::vector<Polyline>& lines = {});
