@@ -48,43 +48,41 @@ Split_report split_nonmanifold(Hex_mesh& mesh) {
       r.pinched_edges.emplace_back(static_cast<std::uint32_t>(edge_classes[i].first >> 32),
                                    static_cast<std::uint32_t>(edge_classes[i].first));
   // One id per corner class: the first class of a vertex (its lowest corner,
-  // i.e. lowest hex) keeps the id, the others are appended in corner order.
+  // i.e. lowest hex) keeps the id, the others are numbered on in corner order.
   std::vector<std::uint32_t> id_of_class(8 * nh, detail::no_face);
-  std::vector<std::uint32_t> owner(mesh.points.size(), detail::no_face);  // class keeping the id
+  std::vector<std::uint8_t> kept(mesh.points.size(), 0);
   for (std::uint32_t c = 0; c < 8 * nh; ++c) {
-    const std::uint32_t k = classes.corner[c];
-    if (k != c) continue;  // roots are the smallest corners: met first
+    if (classes.corner[c] != c) continue;  // roots are the smallest corners: met first
     const std::uint32_t v = mesh.hexes[c / 8][c % 8];
-    if (owner[v] == detail::no_face) {
-      owner[v] = k;
-      id_of_class[k] = v;
+    if (!kept[v]) {
+      kept[v] = 1;
+      id_of_class[c] = v;
     } else {
-      id_of_class[k] = r.first_copy + static_cast<std::uint32_t>(r.copy_of.size());
+      id_of_class[c] = r.first_copy + static_cast<std::uint32_t>(r.copy_of.size());
       r.copy_of.push_back(v);
-      mesh.points.push_back(mesh.points[v]);
     }
   }
-  r.split_vertices = r.copy_of;
-  std::sort(r.split_vertices.begin(), r.split_vertices.end());
-  r.split_vertices.erase(std::unique(r.split_vertices.begin(), r.split_vertices.end()), r.split_vertices.end());
-  for (std::uint32_t c = 0; c < 8 * nh; ++c) mesh.hexes[c / 8][c % 8] = id_of_class[classes.corner[c]];
+  auto new_id = [&](std::uint32_t corner) { return id_of_class[classes.corner[corner]]; };
   // An edge pinched with both ends' fans connected is not mended by the
-  // split: say so now, in the ids before it.
-  for (std::size_t i = 1; i < edge_classes.size(); ++i) {
-    if (edge_classes[i].first != edge_classes[i - 1].first) continue;
-    auto ends = [&](std::uint32_t e) {
-      const auto& h = mesh.hexes[e / 12];
-      return edge_key(h[hex_edges[e % 12][0]], h[hex_edges[e % 12][1]]);
-    };
+  // split: say so, in the ids before it, and leave the mesh as it was.
+  auto new_ends = [&](std::uint32_t e) {
+    const auto& ends = hex_edges[e % 12];
+    return edge_key(new_id(8 * (e / 12) + ends[0]), new_id(8 * (e / 12) + ends[1]));
+  };
+  for (std::size_t i = 1; i < edge_classes.size(); ++i)
     for (std::size_t j = i; j > 0 && edge_classes[j - 1].first == edge_classes[i].first; --j)
-      if (ends(edge_classes[j - 1].second) == ends(edge_classes[i].second))
+      if (new_ends(edge_classes[j - 1].second) == new_ends(edge_classes[i].second))
         throw Build_error("non-manifold edge (" + std::to_string(edge_classes[i].first >> 32) + " " +
                           std::to_string(edge_classes[i].first & 0xffffffffu) + "): hexes " +
                           std::to_string(edge_classes[j - 1].second / 12) + " and " +
                           std::to_string(edge_classes[i].second / 12) +
                           " meet along it in two fans joined at both of its ends; splitting vertices "
                           "cannot separate them");
-  }
+  for (const std::uint32_t v : r.copy_of) mesh.points.push_back(mesh.points[v]);
+  for (std::uint32_t c = 0; c < 8 * nh; ++c) mesh.hexes[c / 8][c % 8] = new_id(c);
+  r.split_vertices = r.copy_of;
+  std::sort(r.split_vertices.begin(), r.split_vertices.end());
+  r.split_vertices.erase(std::unique(r.split_vertices.begin(), r.split_vertices.end()), r.split_vertices.end());
   return r;
 }
 

@@ -135,6 +135,29 @@ TEST(SplitNonmanifold, FaultsSplittingCannotMendStayErrors) {
   Hex_mesh m = generate::grid(2, 1, 1);
   m.hexes.push_back(m.hexes[1]);
   EXPECT_THROW(split_nonmanifold(m), Build_error);
+  // A 2 x 2 x 3 grid without two diagonal hexes of its middle layer: the
+  // other two meet along the central edge only, and both its ends have a
+  // connected star (through the layers below and above).
+  Hex_mesh pinched = generate::grid(2, 2, 3);
+  pinched.hexes.erase(pinched.hexes.begin() + 7);
+  pinched.hexes.erase(pinched.hexes.begin() + 4);
+  ASSERT_NE(build_error(pinched).find("non-manifold edge (13 22)"), std::string::npos) << build_error(pinched);
+  // With a cube at its corner (2, 2, 3) too, which alone the split would mend.
+  for (Hex_mesh m : {pinched, glued(pinched, generate::grid(1, 1, 1), {2, 2, 3})}) {
+    const Hex_mesh before = m;
+    try {
+      split_nonmanifold(m);
+      ADD_FAILURE() << "no Build_error";
+    } catch (const Build_error& e) {
+      EXPECT_NE(std::string(e.what()).find("non-manifold edge (13 22)"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("splitting vertices cannot separate them"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(m.points, before.points);  // left as it was
+    EXPECT_EQ(m.hexes, before.hexes);
+  }
+  Hex_mesh corner_only = glued(generate::grid(2, 2, 3), generate::grid(1, 1, 1), {2, 2, 3});
+  EXPECT_EQ(split_nonmanifold(corner_only).copy_of.size(), 1u);
 }
 
 }  // namespace

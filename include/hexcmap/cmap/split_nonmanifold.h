@@ -38,7 +38,8 @@ struct Split_report {
 /// \throws Build_error for faults splitting cannot mend, found by the
 ///         quad matching (ids out of range, repeated vertex, a quad of three
 ///         hexes, twisted or duplicate hexes), or an edge still pinched after
-///         its ends are split (its hexes' fans meet at both ends).
+///         its ends are split (its hexes' fans meet at both ends); `mesh`
+///         is then unchanged.
 /// \post build_hex_map(mesh) raises no non-manifold vertex or edge error.
 Split_report split_nonmanifold(Hex_mesh& mesh);
 
