@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <set>
-#include <unordered_map>
 
 #include "hexcmap/cmap/local_hex.h"
 #include "hexcmap/cmap/build.h"
