@@ -138,16 +138,23 @@ TEST_F(Cli, ASignalDuringAWriteLeavesNoTemporaryFile) {
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // Wait for the temporary to appear, then signal.
-    bool seen = false;
-    for (int i = 0; i < 3000 && !seen; ++i) {
+    // Wait for the temporary to appear (the grid is made first: seconds
+    // under the sanitizers), then signal.
+    bool seen = false, ended = false;
+    int status = 0;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    while (!seen && !ended && std::chrono::steady_clock::now() < give_up) {
       for (const auto& e : fs::directory_iterator(dir_))
         if (has(e.path().filename().string(), "big.mesh.tmp.")) seen = true;
-      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (!seen) {
+        ended = ::waitpid(pid, &status, WNOHANG) == pid;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
     }
-    ::kill(pid, sig);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
+    if (!ended) {
+      ::kill(pid, sig);
+      ::waitpid(pid, &status, 0);
+    }
     EXPECT_TRUE(seen) << "signal " << sig << ": the writer finished before it was signalled";
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "ended by the signal, not by exit()";
     std::size_t left = 0;
@@ -277,6 +284,43 @@ TEST_F(Cli, AHugeCoordinateIsRefusedNotReportedAsInverted) {
   const Cli_run r = run("info " + path("huge.mesh"));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "huge.mesh") && has(r.err, "vertex 1") && has(r.err, "1e+308")) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+using hexcmap::cli_test::Cli;
+using hexcmap::cli_test::Cli_run;
+
+TEST_F(Cli, SplitNonmanifoldReadsAPinchedEdgeAsTwo) {
+  // Two unit cubes sharing only the edge x = y = 1: refused by default,
+  // read as two edges (and 2 more vertices) with --split-nonmanifold.
+  hexcmap::Hex_mesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1},
+              {0, 1, 1}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}};
+  m.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}, {2, 8, 9, 10, 6, 11, 12, 13}};  // vertices 2 and 6 shared
+  hexcmap::io::write_medit(path("pinched.mesh"), m);
+  const Cli_run refused = run("info " + path("pinched.mesh"));
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("non-manifold"), std::string::npos) << refused.err;
+  for (const std::string cmd : {"info", "base-complex", "sheets"}) {
+    const Cli_run r = run(cmd + " --json --split-nonmanifold " + path("pinched.mesh"));
+    ASSERT_EQ(r.status, 0) << cmd << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    if (cmd == "info") {
+      EXPECT_EQ(j["vertices"], 16);
+      ASSERT_EQ(j["warnings"].size(), 1u);
+      EXPECT_NE(j["warnings"][0].get<std::string>().find("split"), std::string::npos);
+    }
+    if (cmd == "base-complex") {
+      EXPECT_EQ(j["components"], 2);
+    }
+  }
+  const Cli_run a = run("align --split-nonmanifold " + path("pinched.mesh") + " -o " + path("out.mesh"));
+  EXPECT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.err.find("warning"), std::string::npos) << a.err;
+  EXPECT_EQ(hexcmap::io::read_mesh(path("out.mesh")).points.size(), 16u);
 }
 
 }  // namespace

@@ -26,6 +26,8 @@
 #include <CGAL/Linear_cell_complex_for_combinatorial_map.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include "hexcmap/cmap/huge_page_allocator.h"
+
 namespace hexcmap {
 
 /// Information stored in each dart (8 bytes, free: it fills the padding).
@@ -66,8 +68,10 @@ struct Hex_map_items {
 };
 
 using Kernel = CGAL::Simple_cartesian<double>;
+/// The map's darts and attributes live mostly on transparent huge pages
+/// (huge_page_allocator.h), asked for by madvise.
 using Lcc = CGAL::Linear_cell_complex_for_combinatorial_map<
-    3, 3, CGAL::Linear_cell_complex_traits<3, Kernel>, Hex_map_items>;
+    3, 3, CGAL::Linear_cell_complex_traits<3, Kernel>, Hex_map_items, Huge_page_allocator<int>>;
 using Dart = Lcc::Dart_handle;                 // CGAL 5.6+: Dart_descriptor
 using Dart_const = Lcc::Dart_const_handle;
 using Vertex_handle = Lcc::Vertex_attribute_handle;
