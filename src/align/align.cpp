@@ -12,6 +12,8 @@
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/build_error.h"
+#include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/collapse/collapse.h"
 #include "hexcmap/collapse/refine.h"
 #include "hexcmap/geometry/boundary_surface.h"
@@ -607,7 +609,11 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
 
   stage(o, "checks");
   Hex_map check;
-  build_hex_map(output, check);  // throws if the arrays are no hex mesh
+  try {
+    build_hex_map(output, check);
+  } catch (const Build_error& e) {  // the input built: arrays that do not are ours
+    throw Internal_error(std::string("align: the output does not build: ") + e.what());
+  }
   const Singularity_structure s = extract_singularity(check);
   r.singularity_preserved = signature(s, false) == input_signature;
   Base_complex bc;

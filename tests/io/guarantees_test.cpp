@@ -103,7 +103,7 @@ TEST(ReadLimits, AStreamOfZerosStopsAtItsFirstChunk) {
 TEST(Medit, BinaryDataIsNamedAndAMeshbFileRecognised) {
   std::string meshb("\1\0\0\0\3\0\0\0", 8);
   EXPECT_TRUE(fails_with([&] { parse_medit(meshb, "t.mesh"); }, {"t.mesh", "binary MEDIT file (.meshb"}));
-  EXPECT_TRUE(fails_with([&] { parse_medit(std::string("\n  Mesh\x89Version", 17), "t.mesh"); },
+  EXPECT_TRUE(fails_with([&] { parse_medit(std::string("\n  Mesh\x89Version", 15), "t.mesh"); },
                          {"t.mesh: binary data (byte 137 at offset 7)", "not an ASCII MEDIT file"}));
   // Further on, a stray byte is the parser's: its line is named.
   EXPECT_TRUE(fails_with([&] { parse_medit(std::string("MeshVersionFormatted 2\n\0x", 25), "t.mesh"); },

@@ -143,7 +143,9 @@ std::string align_options_problem(const Align_options& options);
 /// The input's scaled Jacobian (report.sj_before) is measured after a wholly
 /// mirrored input is re-oriented (report.warnings says so), as `info` does.
 /// \pre `input` builds (build_hex_map throws Build_error otherwise)
-/// \throws std::invalid_argument when align_options_problem(options) is not "".
+/// \throws std::invalid_argument when align_options_problem(options) is not "";
+///         Internal_error (cmap/internal_error.h) if the output arrays do not
+///         build (a fault of hexcmap, never of the input).
 /// \post `output` builds; report.singularity_preserved and
 ///       report.components_confirmed say whether the checks of step 4 hold
 ///       (they do unless there is a bug: each collapse checks the same).
