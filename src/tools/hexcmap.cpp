@@ -336,17 +336,22 @@ struct Reading {
   std::uint64_t max_input_mib = io::Read_limits{}.max_bytes >> 20;
 };
 
+/// The reader's limits as options of a command that reads a mesh.
+void add_read_limits(CLI::App* c, Reading& r) {
+  c->add_option("--max-input-mib", r.max_input_mib, "refuse an input file larger than this many MiB (default 4096)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  c->add_option("--max-input-tokens", r.limits.max_tokens,
+                "refuse an input whose sections declare more numbers than this (default 2^30)")
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
+}
+
 /// A subcommand reading one mesh, with the options every such command has.
 CLI::App* mesh_command(CLI::App& app, const char* name, const char* what, Reading& r) {
   auto* c = app.add_subcommand(name, what);
   c->add_option("MESH", r.in, "input mesh (.mesh or .vtk)")->required();
   c->add_flag("--json", r.json, "print JSON instead of text");
   c->add_flag("--progress", r.progress, "print each stage on stderr as it starts");
-  c->add_option("--max-input-mib", r.max_input_mib, "refuse an input file larger than this many MiB (default 4096)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
-  c->add_option("--max-input-tokens", r.limits.max_tokens,
-                "refuse an input whose sections declare more numbers than this (default 2^30)")
-      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
+  add_read_limits(c, r);
   c->add_flag("--split-nonmanifold", r.split_nonmanifold,
               "read a non-manifold mesh as the 3-map does: a pinched vertex or edge becomes one copy per fan of "
               "hexes (with a warning listing them), instead of an error");
@@ -531,8 +536,7 @@ int main(int argc, char** argv) {
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", rd.in, "input mesh")->required();
   convert->add_option("OUT", out, "output mesh (.mesh or .vtk)")->required();
-  convert->add_option("--max-input-mib", rd.max_input_mib, "refuse an input file larger than this many MiB (default 4096)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  add_read_limits(convert, rd);
   add_force(convert);
 
   std::string kind;
