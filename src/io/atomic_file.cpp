@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "hexcmap/io/output_path.h"
+
 namespace hexcmap::io {
 namespace {
 
@@ -51,20 +53,6 @@ extern "C" void remove_temporaries_and_reraise(int sig) {
   ::raise(sig);
 }
 
-// The file a write to `target` lands in: symbolic links followed (relative
-// ones from their own directory), so that a link keeps pointing at the
-// written file.
-std::string resolve_links(const std::string& target) {
-  std::filesystem::path p(target);
-  std::error_code ec;
-  for (int hops = 0; hops < 40 && std::filesystem::is_symlink(std::filesystem::symlink_status(p, ec)); ++hops) {
-    const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
-    if (ec) break;
-    p = link.is_absolute() ? link : p.parent_path() / link;
-  }
-  return p.string();
-}
-
 }  // namespace
 
 void remove_temporaries_on_signals() {
@@ -79,7 +67,7 @@ void remove_temporaries_on_signals() {
   }
 }
 
-Atomic_file::Atomic_file(std::string target) : target_(std::move(target)), written_(resolve_links(target_)) {
+Atomic_file::Atomic_file(std::string target) : target_(std::move(target)), written_(io::written_path(target_)) {
   // O_EXCL on a fresh name instead of mkstemp: mkstemp's mode 0600 would
   // survive the rename, while 0666 lets the umask decide as for any new file.
   static std::atomic<unsigned long> counter{0};

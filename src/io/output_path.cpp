@@ -23,10 +23,21 @@ std::optional<Mesh_format> format_from_extension(const std::string& path) {
   return std::nullopt;
 }
 
+std::string written_path(const std::string& path) {
+  fs::path p(path);
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+    const fs::path link = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = link.is_absolute() ? link : p.parent_path() / link;
+  }
+  return p.string();
+}
+
 std::string output_problem(const std::string& path) {
   if (!format_from_extension(path)) return "unknown format (the name must end in .mesh or .vtk)";
   std::error_code ec;
-  const fs::path p = fs::exists(path, ec) ? fs::canonical(path, ec) : fs::path(path);
+  const fs::path p = written_path(path);
   if (fs::is_directory(p, ec)) return "is a directory";
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   // (std::string(a) += b: GCC 12 warns falsely on "literal" + string here.)

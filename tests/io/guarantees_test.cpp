@@ -57,6 +57,10 @@ TEST(OutputPath, ProblemsAreFoundWithoutWriting) {
   EXPECT_NE(output_problem("/proc/x.mesh").find("cannot create a file"), std::string::npos);
   // The probe leaves nothing behind.
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"d.vtk", "plain"}));
+  // A dangling link is checked where the write would land, as Atomic_file writes.
+  std::filesystem::create_symlink("gone/x.mesh", dir.file("link.mesh"));
+  EXPECT_EQ(written_path(dir.file("link.mesh")), dir.file("gone/x.mesh"));
+  EXPECT_NE(output_problem(dir.file("link.mesh")).find("no such directory"), std::string::npos);
 }
 
 TEST(OutputPath, SameFileSeesThroughLinksAndDots) {
