@@ -43,6 +43,12 @@ target_link_libraries(test_properties PRIVATE hexcmap::hexcmap rapidcheck rapidc
                       GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_properties DISCOVERY_TIMEOUT 60)
 
+# The re-parameterization: mean value weights and block sampling (Eigen).
+add_executable(test_reparam reparam/test_mean_value.cpp reparam/test_reparameterize.cpp)
+target_link_libraries(test_reparam PRIVATE hexcmap::hexcmap Eigen3::Eigen rapidcheck rapidcheck_gtest
+                      GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_reparam DISCOVERY_TIMEOUT 60)
+
 # The published meshes (skipped unless HEXCMAP_DATASETS is set).
 add_executable(test_datasets datasets/test_li2012.cpp datasets/test_hexalab_archive.cpp)
 target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)

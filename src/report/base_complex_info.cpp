@@ -47,7 +47,22 @@ Base_complex_info analyze_base_complex(Hex_mesh& mesh, const Stage_callback& on_
       l.boundary = e.boundary;
       info.b_edges.push_back(std::move(l));
     }
+    for (std::uint32_t b = 0; b < bc.blocks.size(); ++b) {
+      Block_lattice lattice;
+      lattice.size = bc.blocks[b].size;
+      lattice.vertices.resize(static_cast<std::size_t>(lattice.size[0] + 1) * (lattice.size[1] + 1) * (lattice.size[2] + 1));
+      const std::vector<Dart> hexes = block_hexes(bc, h, b);
+      const int a = lattice.size[0], bb = lattice.size[1];
+      for (std::size_t n = 0; n < hexes.size(); ++n) {
+        const int i = static_cast<int>(n % a), j = static_cast<int>(n / a % bb), k = static_cast<int>(n / a / bb);
+        const auto corners = hex_corners(h.lcc, hexes[n]);
+        for (int c = 0; c < 8; ++c)
+          lattice.vertices[lattice.index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2))] = corners[lattice_corner[c]];
+      }
+      info.block_lattices.push_back(std::move(lattice));
+    }
   }
+  info.singularity_signature = signature(s, false);
   return info;
 }
 

@@ -31,6 +31,7 @@
 #include "hexcmap/cmap/split_nonmanifold.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/io.h"
+#include "hexcmap/reparam/remesh.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
 #include "hexcmap/report/sheets_info.h"
@@ -328,6 +329,79 @@ enum Exit : int { ok = 0, bad_input = 1, usage = 2, internal = 3, refused = 4 };
 const char* const report_hint =
     "; this is a fault of hexcmap, not of the input: please report it with the input file and the command line";
 
+Json reparameterization_json(const Reparam_report& r) {
+  return {{"blocks", r.blocks},
+          {"nodes", r.nodes},
+          {"b_edges", r.b_edges},
+          {"b_faces", r.b_faces},
+          {"sheet_groups", r.sheet_groups},
+          {"w", r.w},
+          {"w_eq3", r.w_eq3},
+          {"target_hexes", r.target_hexes},
+          {"estimated_hexes", r.estimated_hexes},
+          {"hexes", r.hexes},
+          {"folded_tets_mean_value", r.folded_tets_mean_value},
+          {"folded_tets", r.folded_tets},
+          {"folded_triangles_mean_value", r.folded_triangles_mean_value},
+          {"folded_triangles", r.folded_triangles},
+          {"fallback_blocks", r.fallback_blocks},
+          {"fallback_faces", r.fallback_faces},
+          {"clamped_points", r.clamped_points},
+          {"seconds", {{"parameterization", r.seconds_parameterization}, {"sampling", r.seconds_sampling}}}};
+}
+
+Json structure_json(const Structure_counts& c) {
+  return {{"nodes", c.nodes}, {"edges", c.edges},   {"faces", c.faces},
+          {"components", c.components}, {"blocks", c.blocks}, {"signature", c.signature}};
+}
+
+Json remesh_json(const std::string& in, const std::string& out, const Remesh_report& r) {
+  Json j;
+  j["file"] = in;
+  j["output"] = out;
+  j["hexes_before"] = r.hexes_before;
+  j["hexes_after"] = r.hexes_after;
+  j["sj_before"] = {{"min", r.sj_before.min}, {"mean", r.sj_before.mean}};
+  j["sj_sampled"] = {{"min", r.sj_sampled.min}, {"mean", r.sj_sampled.mean}};
+  j["sj_after"] = {{"min", r.sj_after.min}, {"mean", r.sj_after.mean}};
+  j["inverted_sampled"] = r.sj_sampled.inverted;
+  j["inverted_after"] = r.sj_after.inverted;
+  j["hausdorff_ratio"] = r.hausdorff_ratio;
+  j["structure_before"] = structure_json(r.structure_before);
+  j["structure_after"] = structure_json(r.structure_after);
+  j["structure_kept"] = r.problem.empty();
+  j["problem"] = r.problem;
+  j["reparameterization"] = reparameterization_json(r.reparam);
+  j["warnings"] = r.warnings;
+  j["seconds"] = r.seconds;
+  j["stage_seconds"] = {{"geometry", r.seconds_geometry}, {"checks", r.seconds_checks}};
+  return j;
+}
+
+void print_remesh(std::ostream& o, const std::string& in, const std::string& out, const Remesh_report& r) {
+  const Reparam_report& p = r.reparam;
+  o << in << " -> " << out << "\n"
+    << "  hexes:              " << r.hexes_before << " -> " << r.hexes_after << " (target " << p.target_hexes
+    << ")\n"
+    << "  base-complex:       " << r.structure_before.nodes << " nodes, " << r.structure_before.edges
+    << " B-edges, " << r.structure_before.faces << " B-faces, " << r.structure_before.components
+    << " components, " << p.blocks << " blocks, " << p.sheet_groups << " sheet groups\n"
+    << "  structure kept:     " << (r.problem.empty() ? "yes" : "no: " + r.problem) << "\n"
+    << "  sizing:             w " << fixed(p.w, 4) << " (eq. 3: " << fixed(p.w_eq3, 4) << ")\n"
+    << "  folds:              " << p.folded_tets_mean_value << " tets, " << p.folded_triangles_mean_value
+    << " triangles with mean value weights; " << p.fallback_blocks << " blocks, " << p.fallback_faces
+    << " faces re-solved with uniform weights; " << p.folded_tets << " tets, " << p.folded_triangles
+    << " triangles left; " << p.clamped_points << " points clamped\n"
+    << "  scaled Jacobian:    min " << fixed(r.sj_before.min, 3) << " -> sampled " << fixed(r.sj_sampled.min, 3)
+    << " -> " << fixed(r.sj_after.min, 3) << ", mean " << fixed(r.sj_before.mean, 3) << " -> "
+    << fixed(r.sj_sampled.mean, 3) << " -> " << fixed(r.sj_after.mean, 3) << ", inverted " << r.sj_after.inverted
+    << "\n"
+    << "  Hausdorff ratio:    " << fixed(r.hausdorff_ratio, 5) << "\n"
+    << "  seconds:            " << fixed(r.seconds, 2) << " (parameterization " << fixed(p.seconds_parameterization, 2)
+    << ", sampling " << fixed(p.seconds_sampling, 2) << ", geometry " << fixed(r.seconds_geometry, 2)
+    << ", checks " << fixed(r.seconds_checks, 2) << ")\n";
+}
+
 /// The options every command that reads a mesh has.
 struct Reading {
   std::string in;
@@ -434,7 +508,7 @@ int check_outputs(const std::vector<std::string>& inputs, const std::vector<std:
   return ok;
 }
 
-const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "convert", "generate"};
+const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "remesh", "convert", "generate"};
 
 /// The most hexes `generate` writes: its arrays and file stay within a few GB.
 constexpr double max_generated_hexes = 1e8;
@@ -532,6 +606,23 @@ int main(int argc, char** argv) {
   align_cmd->add_option("--paraview", paraview, "also write the output with its base-complex (.vtk: component / "
                                                 "block arrays, B-edges as lines; .mesh: ref = component)");
   add_force(align_cmd);
+
+  Remesh_options remesh_options;
+  std::int64_t remesh_target = 0;
+  bool remesh_no_optimize = false;
+  auto* remesh_cmd = mesh_command(app, "remesh",
+                                  "re-mesh a hex mesh from its own base-complex (§5.1-5.2): same structure, a "
+                                  "chosen hex count",
+                                  rd);
+  remesh_cmd->add_option("-o,--output", out, "re-meshed mesh (.mesh or .vtk)")->required();
+  remesh_cmd->add_option("--target-hexes", remesh_target, "hex count to aim at (default: the input's)")
+      ->check(whole_in(1, 100000000));
+  remesh_cmd->add_option("--feature-angle", remesh_options.feature_angle,
+                         "dihedral angle (degrees) above which a boundary edge is a feature (default 35)")
+      ->check(finite_in(0, 180));
+  remesh_cmd->add_flag("--no-optimize", remesh_no_optimize,
+                       "write the sampled positions as they are (no projection, untangling or smoothing)");
+  add_force(remesh_cmd);
 
   auto* convert = app.add_subcommand("convert", "convert between .mesh and .vtk");
   convert->add_option("IN", rd.in, "input mesh")->required();
@@ -669,6 +760,21 @@ int main(int argc, char** argv) {
       if (r.sj_after.inverted > 0)
         std::cerr << "hexcmap: warning: " << r.sj_after.inverted << " inverted hexes left in " << out << "\n";
       return report(json, align_json(in, out, align_options, r), text, "");
+    }
+    if (*remesh_cmd) {
+      remesh_options.target_hexes = static_cast<std::size_t>(remesh_target);
+      remesh_options.optimize = !remesh_no_optimize;
+      remesh_options.stage = announce;
+      Hex_mesh remeshed;
+      const Remesh_report r = remesh(l.mesh, remeshed, remesh_options);
+      const auto text = [&](std::ostream& o) { print_remesh(o, in, out, r); };
+      if (!r.problem.empty())
+        return report(json, remesh_json(in, out, r), text, in + ": the re-meshed output failed its checks: " +
+                                                                r.problem + "; nothing written", bad_input);
+      io::write_mesh(out, remeshed);
+      if (r.sj_after.inverted > 0)
+        std::cerr << "hexcmap: warning: " << r.sj_after.inverted << " inverted hexes left in " << out << "\n";
+      return report(json, remesh_json(in, out, r), text, "");
     }
     if (*sheets) {
       const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);

@@ -8,6 +8,7 @@
 
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/reparam/block_structure.h"
 #include "hexcmap/report/mesh_info.h"
 
 namespace hexcmap {
@@ -28,6 +29,12 @@ struct Base_complex_info {
   std::string validity;                    ///< "valid" or the failed invariant
   std::vector<std::uint32_t> hex_component, hex_block;
   std::vector<B_edge_line> b_edges;
+  /// The blocks as lattices of H's vertex ids (block id order); empty when
+  /// B could not be built.
+  std::vector<Block_lattice> block_lattices;
+  /// signature(S, false) (singularity/singularity.h): the singular curves'
+  /// types and how they meet, without their lengths.
+  std::string singularity_signature;
   std::vector<std::string> warnings;
   std::vector<Stage_time> times;
 };

@@ -1,0 +1,108 @@
+// hexcmap/reparam/reparameterize.h -- component-wise re-parameterization
+// and discretization of a hex mesh from a block structure on it (the
+// paper's §5.1-5.2); plain arrays, Eigen inside.
+//
+// 1. Entities.  The blocks' corners (nodes), their 12 edges (B-edges, each
+//    a chain of mesh edges, known by its smallest mesh edge) and 6 faces
+//    (B-faces, known by their smallest quad) are found once; a B-edge or
+//    B-face several blocks hold is parameterized and sampled once, and each
+//    block reads it through the symmetry that maps its view onto it.
+// 2. Parameterization (§5.1).  Each B-edge by arc length onto [0, 1]; each
+//    B-face's interior vertices by Floater's mean value weights over their
+//    8 lattice neighbours (reparam/mean_value.h), its boundary fixed by its
+//    B-edges, onto [0, 1]^2 (one sparse LU solve per face); each block's
+//    interior vertices by Ju-Schaefer-Warren 3D mean value weights over the
+//    link of their 8 hexes (24 quads, each cut into 4 triangles at its
+//    centroid, whose weight goes to the quad's corners), its boundary fixed
+//    by its B-faces, onto [0, 1]^3 (BiCGSTAB with an incomplete LU, sparse
+//    LU if that does not converge).
+// 3. Folds.  Each hex of a block is cut into 24 tets, one per edge of each
+//    of its quads, with the quad's centroid and the hex's (the split of the
+//    authors' code); each B-face quad into 4 triangles at its centroid.  A
+//    centroid's parameter and position are the means of its corners'.  The
+//    split is the same from each of the 48 frames of a hex, so the
+//    piecewise linear map does not depend on which corner a block's frame
+//    starts at (a split along one diagonal, as Kuhn's 6 tets or the paper's
+//    5, would: the result would change under a relabelling of the mesh).  A
+//    tet (triangle) whose parameter-space volume (area) has not the sign of
+//    its lattice image is folded.  A B-face or block with a folded cell is
+//    solved again with uniform weights over its edge neighbours (a Tutte
+//    map); folds left after that are counted in the report.
+// 4. Sizing (§5.2).  B-edges are grouped by parallelism within blocks (the
+//    base-complex sheets, union-find).  delta_g = mean over the group's
+//    B-edges of length / mean hex edge length (eq. 2); each B-edge of the
+//    group gets n_g = max(1, round(w delta_g)) hex edges.  The paper's
+//    w = cbrt(N / sum over blocks of delta_x delta_y delta_z) (eq. 3) is the
+//    start; since rounding makes sum n_x n_y n_z drift from N (ceil, the
+//    paper's, overshoots on meshes of many thin sheets), w is then bisected
+//    to the value whose hex count is the closest to N (ties: the smaller
+//    w), and single groups then move by one hex edge, the move that brings
+//    the count closest to N first (ties: the least relative change from
+//    w delta_g), as long as a move brings it closer.
+// 5. Sampling.  The lattice (i/n_x, j/n_y, k/n_z) of each block is mapped
+//    back to space: nodes keep their points, B-edge points are placed by arc
+//    length, B-face and block points are located in the parameter-space
+//    triangles / tets (a uniform grid of buckets over the unit square /
+//    cube, not a scan) and interpolated barycentrically.  A point no cell
+//    holds (a gap or fold of the map) goes to the cell it is least outside
+//    of, its barycentric coordinates clamped, and is counted.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hexcmap/geometry/features.h"
+#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/reparam/block_structure.h"
+
+namespace hexcmap {
+
+struct Reparam_options {
+  std::size_t target_hexes = 0;  ///< N; 0: the input mesh's hex count
+  /// When set (by vertex of the input), the output's roles are derived:
+  /// a node keeps its vertex's role; a B-edge's points are curve points if
+  /// every mesh edge of it is a feature edge, surface points if every vertex
+  /// of it is on the boundary; a B-face's points are surface points if every
+  /// vertex of it is on the boundary; block points are interior.
+  const Boundary_features* features = nullptr;
+};
+
+struct Reparam_report {
+  std::size_t blocks = 0, nodes = 0, b_edges = 0, b_faces = 0, sheet_groups = 0;
+  double w = 0;                 ///< eq. 3's weight after the bisection
+  double w_eq3 = 0;             ///< eq. 3's weight before it
+  std::size_t target_hexes = 0, estimated_hexes = 0, hexes = 0;
+  /// Cells whose map is folded: with mean value weights, and left after the
+  /// uniform-weight fallback.
+  std::size_t folded_tets_mean_value = 0, folded_tets = 0;
+  std::size_t folded_triangles_mean_value = 0, folded_triangles = 0;
+  std::size_t fallback_blocks = 0, fallback_faces = 0;
+  std::size_t clamped_points = 0;  ///< lattice points no cell held
+  double seconds_parameterization = 0, seconds_sampling = 0;
+};
+
+struct Reparam_result {
+  Hex_mesh mesh;
+  std::vector<Block_lattice> blocks;  ///< the output's block structure (same block order)
+  std::vector<Vertex_role> role;      ///< by output vertex; empty without options.features
+};
+
+/// Thrown when `blocks` is not a block structure on the mesh (what() names
+/// the block and what is wrong).
+struct Block_structure_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// \pre mesh is a valid hex mesh (its hexes positively oriented) and blocks
+///      a block structure on it (block_structure.h)
+/// \throws Block_structure_error when a lattice has a wrong size or vertex
+///         id, or two blocks hold a B-edge or B-face differently
+/// \post the result's hexes are those of its blocks' lattices; two blocks
+///       that share a B-face share its output points
+Reparam_result reparameterize(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks,
+                              const Reparam_options& options, Reparam_report& report);
+
+}  // namespace hexcmap

@@ -1,0 +1,184 @@
+// The re-parameterization on generated meshes: an affine grid is sampled by
+// its affine map, the sizing rounds as reparameterize.h says, folds are
+// counted and fall back, the structure is kept, and the result does not
+// depend on how the mesh is placed or labelled.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "hexcmap/generate/generators.h"
+#include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/reparam/remesh.h"
+#include "hexcmap/reparam/reparameterize.h"
+#include "hexcmap/report/base_complex_info.h"
+
+namespace hexcmap {
+namespace {
+
+Reparam_result reparameterize_own(Hex_mesh& mesh, std::size_t target, Reparam_report& r) {
+  const Base_complex_info b = analyze_base_complex(mesh);
+  EXPECT_TRUE(b.valid) << b.validity;
+  Reparam_options o;
+  o.target_hexes = target;
+  return reparameterize(mesh, b.block_lattices, o, r);
+}
+
+/// A hex's volume with each quad cut into 4 triangles at its centroid: the
+/// same from each of its 24 vertex orders (exact for a parallelepiped).
+double hex_volume(const Hex_mesh& m, const Hex_vertices& h) {
+  const auto p = [&](int c) { return Eigen::Vector3d(m.points[h[c]].data()); };
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 8; ++c) centre += p(c) / 8;
+  double v = 0;
+  for (const auto& f : hex_faces_outward) {
+    const Eigen::Vector3d mid = (p(f[0]) + p(f[1]) + p(f[2]) + p(f[3])) / 4 - centre;
+    for (int e = 0; e < 4; ++e) v += mid.dot((p(f[e]) - centre).cross(p(f[(e + 1) % 4]) - centre)) / 6;
+  }
+  return v;
+}
+
+RC_GTEST_PROP(Reparameterize, AnAffineGridIsSampledByItsAffineMap, ()) {
+  const int a = *rc::gen::inRange(1, 5), b = *rc::gen::inRange(1, 5), c = *rc::gen::inRange(1, 5);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  std::uniform_real_distribution<double> entry(-0.4, 0.4);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A(i, j) += entry(rng);
+  if (A.determinant() < 0) A.col(0) *= -1;
+  RC_PRE(A.determinant() > 0.2);
+  Hex_mesh m = generate::grid(a, b, c);
+  for (Point3& p : m.points) {
+    const Eigen::Vector3d q = A * Eigen::Vector3d(p.data());
+    p = {q[0] + 3, q[1] - 1, q[2] + 2};
+  }
+  const std::size_t target = *rc::gen::inRange<std::size_t>(1, 400);
+  Reparam_report r;
+  const Reparam_result out = reparameterize_own(m, target, r);
+  RC_ASSERT(out.blocks.size() == 1u);
+  const auto& n = out.blocks[0].size;
+  RC_ASSERT(out.mesh.hexes.size() == static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+  RC_ASSERT(r.folded_tets == 0u && r.clamped_points == 0u);
+  // Back in grid coordinates, every output point is a lattice point of the
+  // box [0,a]x[0,b]x[0,c] cut into n hexes along each of the block's axes
+  // (the block frame is one of the grid's frames: its axes in some order).
+  const Eigen::Matrix3d inv = A.inverse();
+  const auto grid_point = [&](std::uint32_t v) {
+    const Point3& p = out.mesh.points[v];
+    return Eigen::Vector3d(inv * Eigen::Vector3d(p[0] - 3, p[1] + 1, p[2] - 2));
+  };
+  const Block_lattice& l = out.blocks[0];
+  const Eigen::Vector3d origin = grid_point(l.at(0, 0, 0));
+  Eigen::Matrix3d step;
+  step.col(0) = (grid_point(l.at(n[0], 0, 0)) - origin) / n[0];
+  step.col(1) = (grid_point(l.at(0, n[1], 0)) - origin) / n[1];
+  step.col(2) = (grid_point(l.at(0, 0, n[2])) - origin) / n[2];
+  for (int k = 0; k <= n[2]; ++k)
+    for (int j = 0; j <= n[1]; ++j)
+      for (int i = 0; i <= n[0]; ++i)
+        RC_ASSERT((grid_point(l.at(i, j, k)) - origin - step * Eigen::Vector3d(i, j, k)).norm() < 1e-9);
+  for (int axis = 0; axis < 3; ++axis) {  // each step is along one grid axis
+    int nonzero = 0;
+    for (int d = 0; d < 3; ++d) nonzero += std::abs(step(d, axis)) > 1e-9;
+    RC_ASSERT(nonzero == 1);
+  }
+  for (const Hex_vertices& h : out.mesh.hexes) RC_ASSERT(hex_volume(out.mesh, h) > 0);
+}
+
+TEST(Reparameterize, SizingTakesTheCountClosestToTheTarget) {
+  Hex_mesh m = generate::grid(10, 10, 10);  // one block, one group per axis, delta = 10
+  Reparam_report r;
+  Reparam_result out = reparameterize_own(m, 8000, r);
+  EXPECT_EQ(out.mesh.hexes.size(), 8000u);  // w = 2: 20 per axis
+  EXPECT_NEAR(r.w_eq3, 2.0, 1e-12);
+  EXPECT_EQ(r.sheet_groups, 3u);
+  // N = 1500: w from eq. 3 is cbrt(1.5) = 1.145; 11^3 = 1331 is 169 away,
+  // 12^3 = 1728 is 228 away: the bisection keeps 11 per axis; then one
+  // axis to 12 gives 1452 (48 away), a second 1584 (84 away): it stops.
+  out = reparameterize_own(m, 1500, r);
+  EXPECT_NEAR(r.w_eq3, std::cbrt(1.5), 1e-12);
+  EXPECT_EQ(r.estimated_hexes, 1452u);
+  EXPECT_EQ(out.mesh.hexes.size(), 1452u);
+  // The least the sizing gives is one hex per B-edge.
+  out = reparameterize_own(m, 1, r);
+  EXPECT_EQ(out.mesh.hexes.size(), 1u);
+}
+
+TEST(Reparameterize, AFoldedBlockIsCountedAndSolvedAgainWithUniformWeights) {
+  // An interior vertex of a 4^3 grid pushed past its neighbour: its hexes
+  // invert, the mean value map folds there; uniform weights on a block
+  // whose boundary is the cube's give the lattice itself, without folds.
+  Hex_mesh m = generate::grid(4, 4, 4);
+  for (Point3& p : m.points)
+    if (p == Point3{1, 1, 1}) p = {2.6, 1, 1};
+  Reparam_report r;
+  const Reparam_result out = reparameterize_own(m, 64, r);
+  EXPECT_GT(r.folded_tets_mean_value, 0u);
+  EXPECT_EQ(r.fallback_blocks, 1u);
+  EXPECT_EQ(r.folded_tets, 0u);
+  EXPECT_EQ(out.mesh.hexes.size(), 64u);
+}
+
+TEST(Reparameterize, ABlockStructureWithAWrongLatticeIsRefused) {
+  Hex_mesh m = generate::grid(2, 2, 2);
+  Base_complex_info b = analyze_base_complex(m);
+  Reparam_report r;
+  std::vector<Block_lattice> blocks = b.block_lattices;
+  blocks[0].vertices.pop_back();
+  EXPECT_THROW(reparameterize(m, blocks, {}, r), Block_structure_error);
+  blocks = b.block_lattices;
+  blocks[0].vertices[0] = static_cast<std::uint32_t>(m.points.size());
+  EXPECT_THROW(reparameterize(m, blocks, {}, r), Block_structure_error);
+}
+
+TEST(Remesh, ASingularColumnKeepsItsStructureAtSeveralCounts) {
+  for (const std::size_t target : {0, 200, 3000}) {
+    Hex_mesh m = generate::singular_column(5, 2, 4), out;
+    Remesh_options o;
+    o.target_hexes = target;
+    const Remesh_report r = remesh(m, out, o);
+    EXPECT_EQ(r.problem, "") << "target " << target;
+    EXPECT_EQ(r.structure_after, r.structure_before);
+    const double n = target ? static_cast<double>(target) : static_cast<double>(r.hexes_before);
+    EXPECT_LE(std::abs(static_cast<double>(r.hexes_after) - n), 0.1 * n) << "target " << target;
+    EXPECT_EQ(r.sj_after.inverted, 0u);
+    EXPECT_GE(r.sj_after.min, std::min(0.3, r.sj_before.min) - 1e-12);
+  }
+}
+
+/// Rigid-motion invariants of a mesh, in a canonical order: its hexes'
+/// volumes and scaled Jacobians, each sorted.
+std::pair<std::vector<double>, std::vector<double>> invariants(const Hex_mesh& m) {
+  std::vector<double> volumes, sj = scaled_jacobians(m);
+  for (const Hex_vertices& h : m.hexes) volumes.push_back(hex_volume(m, h));
+  std::sort(volumes.begin(), volumes.end());
+  std::sort(sj.begin(), sj.end());
+  return {volumes, sj};
+}
+
+RC_GTEST_PROP(Reparameterize, IsEquivariantUnderRigidMotionsAndRelabelings, ()) {
+  const int n = *rc::gen::element(3, 5, 6), s = *rc::gen::inRange(1, 3), layers = *rc::gen::inRange(1, 4);
+  Hex_mesh m = generate::singular_column(n, s, layers);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  Hex_mesh moved = m;
+  generate::random_rigid_transform(moved, rng);
+  generate::random_relabeling(moved, rng);
+  generate::random_hex_frames(moved, rng);
+  const std::size_t target = *rc::gen::inRange<std::size_t>(1, 600);
+  Reparam_report r1, r2;
+  const Reparam_result a = reparameterize_own(m, target, r1), b = reparameterize_own(moved, target, r2);
+  RC_ASSERT(a.mesh.hexes.size() == b.mesh.hexes.size());
+  RC_ASSERT(r1.sheet_groups == r2.sheet_groups);
+  const auto ia = invariants(a.mesh), ib = invariants(b.mesh);
+  for (std::size_t i = 0; i < ia.first.size(); ++i) {
+    RC_ASSERT(std::abs(ia.first[i] - ib.first[i]) < 1e-8 * std::max(1.0, std::abs(ia.first[i])));
+    RC_ASSERT(std::abs(ia.second[i] - ib.second[i]) < 1e-8);
+  }
+}
+
+}  // namespace
+}  // namespace hexcmap
