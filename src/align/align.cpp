@@ -21,6 +21,7 @@
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
+#include "hexcmap/reparam/remesh.h"
 #include "hexcmap/singularity/singularity.h"
 
 namespace hexcmap {
@@ -252,6 +253,11 @@ Geometry_score restore_geometry(const Reference& ref, const std::vector<std::uin
   }
   out = std::move(best.mesh);
   return best.score;
+}
+
+/// Whether step 3d runs.
+bool reparameterize_after(const Align_options& o) {
+  return o.optimize && o.geometry == Align_geometry::reparameterization;
 }
 
 /// Tells Align_options::stage, when set, that stage `s` starts.
@@ -606,6 +612,48 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   r.kept_stretched = run.kept_stretched;
   r.polished = run.polished;
   output = std::move(run.output);
+  r.hexes_collapse = output.hexes.size();
+  r.sj_collapse = run.result ? run.result->quality : summarize_quality(output);
+  const bool unchanged = output.points == arrays.points && output.hexes == arrays.hexes;
+  r.hausdorff_collapse = run.result ? run.result->hausdorff : unchanged ? 0.0 : hausdorff_ratio(output, arrays);
+  r.sj_after = r.sj_collapse;
+  r.hausdorff_ratio = r.hausdorff_collapse;
+  if (reparameterize_after(o) && !trace.steps.empty()) {  // no removal: the input stays as it is
+    stage(o, "re-parameterization");
+    const auto tr = Clock::now();
+    Remesh_options ro;
+    ro.target_hexes = o.target_hexes ? o.target_hexes : input.hexes.size();
+    ro.feature_angle = o.feature_angle;
+    ro.reference = &arrays;
+    ro.hausdorff_target = o.hausdorff_target;
+    Hex_mesh aligned = output, remeshed;
+    const Remesh_report rr = remesh(aligned, remeshed, ro);
+    r.reparameterization = rr.reparam;
+    std::string refused;
+    if (!rr.problem.empty())
+      refused = rr.problem;
+    else if (rr.sj_after.inverted > r.sj_collapse.inverted)
+      refused = std::to_string(rr.sj_after.inverted) + " hexes inverted against the collapse geometry's " +
+                std::to_string(r.sj_collapse.inverted);
+    else if (rr.hausdorff_ratio > std::max(r.hausdorff_collapse, o.hausdorff_target))
+      refused = "Hausdorff ratio " + short_number(rr.hausdorff_ratio) + " against the collapse geometry's " +
+                short_number(r.hausdorff_collapse);
+    else if (rr.sj_after.min < std::min(r.sj_collapse.min, o.sj_min_target))
+      refused = "scaled Jacobian min " + short_number(rr.sj_after.min) + " against the collapse geometry's " +
+                short_number(r.sj_collapse.min);
+    else if (rr.sj_after.mean < std::min(r.sj_collapse.mean, o.sj_mean_target))
+      refused = "scaled Jacobian mean " + short_number(rr.sj_after.mean) + " against the collapse geometry's " +
+                short_number(r.sj_collapse.mean);
+    if (refused.empty()) {
+      output = std::move(remeshed);
+      r.reparameterized = true;
+      r.sj_after = rr.sj_after;
+      r.hausdorff_ratio = rr.hausdorff_ratio;
+    } else {
+      r.warnings.push_back("re-parameterization not kept (" + refused + "): the output has the collapse geometry");
+    }
+    r.seconds_reparameterization = since(tr);
+  }
 
   stage(o, "checks");
   Hex_map check;
@@ -620,9 +668,6 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   extract_base_complex(check, s, bc);
   r.components_confirmed = bc.error.empty() && bc.components == r.components_after;
   r.hexes_after = output.hexes.size();
-  r.sj_after = run.result ? run.result->quality : summarize_quality(output);
-  const bool unchanged = output.points == arrays.points && output.hexes == arrays.hexes;
-  r.hausdorff_ratio = run.result ? run.result->hausdorff : unchanged ? 0.0 : hausdorff_ratio(output, arrays);
   r.ar = r.components_before ? static_cast<double>(r.components_before - r.components_after) /
                                    static_cast<double>(r.components_before)
                              : 0.0;
@@ -643,7 +688,8 @@ std::string align_options_problem(const Align_options& o) {
   if (!finite_at_least(o.min_stretch, 1)) return "min_stretch must be a finite number >= 1";
   if (!o.search && (o.beam_width != 1 || o.max_collapses != Align_options{}.max_collapses))
     return "beam_width and max_collapses apply to the search order only";
-  if (!o.refine && o.target_hexes != 0) return "target_hexes applies only with refine";
+  if (!o.refine && o.target_hexes != 0 && !(o.optimize && o.geometry == Align_geometry::reparameterization))
+    return "target_hexes applies only with refine or the re-parameterization";
   const bool each_removal = !o.search && o.optimize && o.check_each_removal;
   if (!each_removal) {
     const char* mode = o.search ? "the search order" : !o.optimize ? "optimize off" : "check_each_removal off";

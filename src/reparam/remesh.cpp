@@ -30,34 +30,84 @@ bool no_worse(const Quality_summary& a, const Quality_summary& b) {
   return a.inverted < b.inverted || (a.inverted == b.inverted && a.min >= b.min);
 }
 
-/// Boundary onto the input, untangling where needed, smoothing and polish.
-void finish_geometry(const Hex_mesh& input, const Boundary_features& features, std::vector<Vertex_role> role,
-                     Hex_mesh& out) {
-  const Boundary_surface surface(input);
-  const Feature_curves curves(input, features);
+/// A finished geometry, compared by fewer inverted hexes, then meeting the
+/// Hausdorff target, then the higher scaled Jacobian minimum.
+struct Trial {
+  Hex_mesh mesh;
+  Quality_summary quality;
+  double hausdorff = 0;
+  bool better_than(const Trial& o, double target) const {
+    if (quality.inverted != o.quality.inverted) return quality.inverted < o.quality.inverted;
+    if ((hausdorff <= target) != (o.hausdorff <= target)) return hausdorff <= target;
+    return quality.min > o.quality.min;
+  }
+};
+
+/// Two trials from the sampled mesh `out`, the better kept: (a) as sampled;
+/// (b) its boundary projected onto the reference (feature-curve points onto
+/// its feature edges, surface points onto its boundary; corners stay) and,
+/// where that inverts hexes, untangled with the boundary sliding.  Each is
+/// smoothed (guarded) and polished, a stage kept only when it leaves the
+/// mesh no worse (no_worse).  The sampled boundary lies on the boundary
+/// quads of the mesh sampled from: (a) suffices when that is the reference.
+/// Where the better misses the Hausdorff target, coverage repair
+/// (cover_reference) on a copy, kept when it lowers the ratio and inverts
+/// nothing.
+void finish_geometry(const Boundary_surface& surface, const Feature_curves& curves, std::vector<Vertex_role> role,
+                     double hausdorff_target, Hex_mesh& out) {
   if (curves.empty())
     for (Vertex_role& r : role)
       if (r == Vertex_role::curve) r = Vertex_role::surface;
-  for (std::size_t v = 0; v < role.size(); ++v) {
-    if (role[v] == Vertex_role::curve) out.points[v] = curves.closest_point(out.points[v]);
-    if (role[v] == Vertex_role::surface) out.points[v] = surface.closest_point(out.points[v]);
+  const auto improve = [&](Hex_mesh& m) {
+    const auto keep_if_no_worse = [&](Hex_mesh& trial) {
+      if (no_worse(summarize_quality(trial), summarize_quality(m))) m = std::move(trial);
+    };
+    Hex_mesh smoothed = m;
+    smooth(smoothed, surface, curves, role);
+    keep_if_no_worse(smoothed);
+    if (summarize_quality(m).inverted > 0) {
+      Untangle_options sliding;
+      sliding.surface = &surface;
+      sliding.curves = &curves;
+      sliding.role = &role;
+      sliding.sliding_weight = 1000;
+      std::vector<char> fixed(role.size(), 0);
+      for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
+      Hex_mesh untangled = m;
+      untangle(untangled, fixed, sliding);
+      smooth(untangled, surface, curves, role);
+      keep_if_no_worse(untangled);
+    }
+    Hex_mesh polished = m;
+    polish(polished, surface, curves, role);
+    keep_if_no_worse(polished);
+  };
+  const auto finish = [&](Hex_mesh m) {
+    improve(m);
+    Trial t{std::move(m), {}, 0};
+    t.quality = summarize_quality(t.mesh);
+    t.hausdorff = hausdorff_ratio(t.mesh, surface);
+    return t;
+  };
+  Trial best = finish(out);
+  if (best.hausdorff > 1e-9) {
+    Hex_mesh projected = out;
+    for (std::size_t v = 0; v < role.size(); ++v) {
+      if (role[v] == Vertex_role::curve) projected.points[v] = curves.closest_point(projected.points[v]);
+      if (role[v] == Vertex_role::surface) projected.points[v] = surface.closest_point(projected.points[v]);
+    }
+    Trial t = finish(std::move(projected));
+    if (t.better_than(best, hausdorff_target)) best = std::move(t);
   }
-  if (summarize_quality(out).inverted > 0) {
-    Untangle_options sliding;
-    sliding.surface = &surface;
-    sliding.curves = &curves;
-    sliding.role = &role;
-    sliding.sliding_weight = 1000;
-    std::vector<char> fixed(role.size(), 0);
-    for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
-    Hex_mesh untangled = out;
-    untangle(untangled, fixed, sliding);
-    if (no_worse(summarize_quality(untangled), summarize_quality(out))) out = std::move(untangled);
+  if (best.hausdorff > hausdorff_target) {  // the coverage repair of geometry/smooth.h
+    Trial t{best.mesh, {}, 0};
+    if (cover_reference(t.mesh, surface, role, hausdorff_target * surface.diagonal(), 0.25) > 0) {
+      t.quality = summarize_quality(t.mesh);
+      t.hausdorff = hausdorff_ratio(t.mesh, surface);
+      if (t.quality.inverted <= best.quality.inverted && t.hausdorff < best.hausdorff) best = std::move(t);
+    }
   }
-  smooth(out, surface, curves, role);
-  Hex_mesh polished = out;
-  polish(polished, surface, curves, role);
-  if (no_worse(summarize_quality(polished), summarize_quality(out))) out = std::move(polished);
+  out = std::move(best.mesh);
 }
 
 }  // namespace
@@ -86,14 +136,17 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
   r.sj_sampled = summarize_quality(output);
 
   const auto tg = Clock::now();
+  const Hex_mesh& reference = o.reference ? *o.reference : input;
+  const Boundary_surface surface(reference);
   if (o.optimize) {
     stage("geometry");
-    finish_geometry(input, features, std::move(result.role), output);
+    const Feature_curves curves(reference, o.reference ? detect_features(reference, o.feature_angle) : features);
+    finish_geometry(surface, curves, std::move(result.role), o.hausdorff_target, output);
   }
   r.seconds_geometry = seconds_since(tg);
   r.sj_after = summarize_quality(output);
   r.hexes_after = output.hexes.size();
-  r.hausdorff_ratio = hausdorff_ratio(output, Boundary_surface(input));
+  r.hausdorff_ratio = hausdorff_ratio(output, surface);
 
   stage("checks");
   const auto tc = Clock::now();

@@ -254,6 +254,27 @@ void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s
   }
 }
 
+Json reparameterization_json(const Reparam_report& r) {
+  return {{"blocks", r.blocks},
+          {"nodes", r.nodes},
+          {"b_edges", r.b_edges},
+          {"b_faces", r.b_faces},
+          {"sheet_groups", r.sheet_groups},
+          {"w", r.w},
+          {"w_eq3", r.w_eq3},
+          {"target_hexes", r.target_hexes},
+          {"estimated_hexes", r.estimated_hexes},
+          {"hexes", r.hexes},
+          {"folded_tets_mean_value", r.folded_tets_mean_value},
+          {"folded_tets", r.folded_tets},
+          {"folded_triangles_mean_value", r.folded_triangles_mean_value},
+          {"folded_triangles", r.folded_triangles},
+          {"fallback_blocks", r.fallback_blocks},
+          {"fallback_faces", r.fallback_faces},
+          {"clamped_points", r.clamped_points},
+          {"seconds", {{"parameterization", r.seconds_parameterization}, {"sampling", r.seconds_sampling}}}};
+}
+
 Json align_json(const std::string& in, const std::string& out, const Align_options& o, const Align_report& r) {
   Json j;
   j["file"] = in;
@@ -289,9 +310,19 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
   j["rolled_back"] = r.rolled_back;
   j["kept_stretched"] = r.kept_stretched;
   j["polished"] = r.polished;
+  j["geometry"] = r.reparameterized ? "reparameterization" : "collapse";
+  j["collapse_geometry"] = {{"hexes", r.hexes_collapse},
+                            {"sj", {{"min", r.sj_collapse.min}, {"mean", r.sj_collapse.mean}}},
+                            {"inverted", r.sj_collapse.inverted},
+                            {"hausdorff_ratio", r.hausdorff_collapse}};
+  if (o.optimize && o.geometry == Align_geometry::reparameterization)
+    j["reparameterization"] = reparameterization_json(r.reparameterization);
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {
-      {"removals", r.seconds_removals}, {"geometry", r.seconds_geometry}, {"refinement", r.seconds_refinement}};
+      {"removals", r.seconds_removals},
+      {"geometry", r.seconds_geometry},
+      {"refinement", r.seconds_refinement},
+      {"reparameterization", r.seconds_reparameterization}};
   return j;
 }
 
@@ -316,11 +347,16 @@ void print_align(std::ostream& o, const std::string& in, const std::string& out,
   o << "  singularity structure " << (r.singularity_preserved ? "kept" : "CHANGED") << ", components "
     << (r.components_confirmed ? "confirmed" : "NOT confirmed") << " on the output; hausdorff ratio "
     << fixed(r.hausdorff_ratio) << "\n";
+  o << "  geometry: " << (r.reparameterized ? "re-parameterization" : "collapse") << "; collapse geometry "
+    << r.hexes_collapse << " hexes, scaled Jacobian mean/min " << fixed(r.sj_collapse.mean, 3) << "/"
+    << fixed(r.sj_collapse.min, 3) << ", inverted " << r.sj_collapse.inverted << ", hausdorff ratio "
+    << fixed(r.hausdorff_collapse) << "\n";
   o << "  boundary features: " << r.feature_corners << " corners, " << r.feature_curve_vertices
     << " feature-curve vertices\n";
   o << "  stopped: " << r.stopped << "\n";
   o << "  time " << fixed(r.seconds, 2) << " s (removals " << fixed(r.seconds_removals, 2) << " s, geometry "
-    << fixed(r.seconds_geometry, 2) << " s, refinement " << fixed(r.seconds_refinement, 2) << " s)\n";
+    << fixed(r.seconds_geometry, 2) << " s, refinement " << fixed(r.seconds_refinement, 2)
+    << " s, re-parameterization " << fixed(r.seconds_reparameterization, 2) << " s)\n";
 }
 
 /// The exit codes (see the top of this file).
@@ -328,27 +364,6 @@ enum Exit : int { ok = 0, bad_input = 1, usage = 2, internal = 3, refused = 4 };
 
 const char* const report_hint =
     "; this is a fault of hexcmap, not of the input: please report it with the input file and the command line";
-
-Json reparameterization_json(const Reparam_report& r) {
-  return {{"blocks", r.blocks},
-          {"nodes", r.nodes},
-          {"b_edges", r.b_edges},
-          {"b_faces", r.b_faces},
-          {"sheet_groups", r.sheet_groups},
-          {"w", r.w},
-          {"w_eq3", r.w_eq3},
-          {"target_hexes", r.target_hexes},
-          {"estimated_hexes", r.estimated_hexes},
-          {"hexes", r.hexes},
-          {"folded_tets_mean_value", r.folded_tets_mean_value},
-          {"folded_tets", r.folded_tets},
-          {"folded_triangles_mean_value", r.folded_triangles_mean_value},
-          {"folded_triangles", r.folded_triangles},
-          {"fallback_blocks", r.fallback_blocks},
-          {"fallback_faces", r.fallback_faces},
-          {"clamped_points", r.clamped_points},
-          {"seconds", {{"parameterization", r.seconds_parameterization}, {"sampling", r.seconds_sampling}}}};
-}
 
 Json structure_json(const Structure_counts& c) {
   return {{"nodes", c.nodes}, {"edges", c.edges},   {"faces", c.faces},
@@ -583,6 +598,11 @@ int main(int argc, char** argv) {
       ->check(finite_in(0, 180));
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
   bool no_refine = false, no_polish = false;
+  std::string geometry = "reparameterization";
+  align_cmd->add_option("--geometry", geometry,
+                        "reparameterization (default: re-mesh the aligned base-complex, §5.1-5.2, with the input's "
+                        "hex count) or collapse (the collapse's mesh, restored: the Fig. 8a baseline)")
+      ->check(CLI::IsMember({"reparameterization", "collapse"}));
   align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
   align_cmd->add_flag("--no-polish", no_polish, "no final max-min polish of the scaled Jacobian");
   bool geometry_once = false;
@@ -601,7 +621,8 @@ int main(int argc, char** argv) {
                         "of the hexes it changed (default 12; -1: every vertex)")
       ->check(CLI::Range(-1, 1000000));
   align_cmd->add_option("--target-hexes", target_hexes,
-                        "hex count the refinement aims at when it runs (default: the input's)")
+                        "hex count the re-parameterization (or, with --geometry collapse, the refinement) aims at "
+                        "(default: the input's)")
       ->check(whole_in(1, 1000000000));
   align_cmd->add_option("--paraview", paraview, "also write the output with its base-complex (.vtk: component / "
                                                 "block arrays, B-edges as lines; .mesh: ref = component)");
@@ -673,10 +694,16 @@ int main(int argc, char** argv) {
         std::cerr << "hexcmap: " << flag << " applies to --order search only\n";
         return usage;
       }
+    if (align_cmd->count("--geometry") > 0 && geometry == "reparameterization" && no_optimize) {
+      std::cerr << "hexcmap: --geometry reparameterization needs the geometry step; not with --no-optimize\n";
+      return usage;
+    }
     if (align_cmd->count("--target-hexes") > 0 && no_refine) {
       std::cerr << "hexcmap: --target-hexes is the refinement's target; not with --no-refine\n";
       return usage;
     }
+    align_options.geometry = geometry == "collapse" || no_optimize ? Align_geometry::collapse
+                                                                   : Align_geometry::reparameterization;
     if (max_removals >= 0) align_options.max_removals = static_cast<std::size_t>(max_removals);
     align_options.beam_width = static_cast<std::size_t>(beam);
     align_options.max_collapses = static_cast<std::size_t>(budget);

@@ -182,6 +182,7 @@ RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   // it is not kept the output is the run's without it, array for array.
   const Hex_mesh m = moved_narrow_pair();
   Align_options o;
+  o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
   o.max_removals = *rc::gen::inRange<std::size_t>(1, 3);
   o.check_each_removal = *rc::gen::arbitrary<bool>();
   o.refine = false;
@@ -214,6 +215,7 @@ RC_GTEST_PROP(AlignProperties, TheGeometryStepMovesOnlyTheRegionTheRemovalChange
   // those of the run without the geometry step.
   const Hex_mesh m = moved_narrow_pair();
   Align_options o;
+  o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
   o.max_removals = 1;
   o.refine = false;
   o.polish = false;
@@ -249,7 +251,12 @@ TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
   EXPECT_NE(problem([](Align_options& o) { o.beam_width = 0; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.beam_width = 3; }), "");  // without search
   EXPECT_EQ(problem([](Align_options& o) { o.beam_width = 3, o.search = true; }), "");
-  EXPECT_NE(problem([](Align_options& o) { o.target_hexes = 10, o.refine = false; }), "");
+  EXPECT_NE(problem([](Align_options& o) {
+              o.target_hexes = 10, o.refine = false, o.geometry = Align_geometry::collapse;
+            }),
+            "");
+  // The re-parameterization's count: target_hexes applies without refine.
+  EXPECT_EQ(problem([](Align_options& o) { o.target_hexes = 10, o.refine = false; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.retry_stretched = true, o.search = true; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.geometry_rings = 3, o.optimize = false; }), "");
   Align_options bad;
@@ -263,6 +270,7 @@ TEST(Align, TheGeometryStepMovesEveryVertexWithNegativeRings) {
   // of 0 rings, which with 0 rings stay: the region is what holds them.
   const Hex_mesh m = generate::offset_pillow_pair(2, 7, 2);
   Align_options o;
+  o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
   o.max_removals = 1;
   o.refine = false;
   o.polish = false;

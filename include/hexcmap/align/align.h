@@ -44,6 +44,17 @@
 //     no hex inverted, raises the minimum, misses no target the result met
 //     and keeps the Hausdorff ratio within the larger of the result's and
 //     hausdorff_target (Align_report::polished);
+//  3d. the re-parameterization (Align_geometry::reparameterization, the
+//     default, with optimize, after at least one removal): the result of steps 2-3c is re-meshed from
+//     its own base-complex (reparam/remesh.h) with `target_hexes` hexes
+//     (default: the input's), its geometry finished against the input's
+//     boundary and features, as the paper's pipeline does after its
+//     removals (§5.1-5.2, Fig. 5); kept when it passes its checks, leaves no
+//     more hexes inverted than the collapse geometry and misses no target
+//     the collapse geometry met (each of the Hausdorff ratio, the scaled
+//     Jacobian minimum and mean no worse than the collapse geometry's or
+//     within its target); else the collapse geometry stays and a warning
+//     says why;
 //  4. checks on the output arrays, rebuilt from scratch: they build into a
 //     valid map, the singularity signature equals the input's, and the
 //     base-complex gives the components the loop reported.
@@ -57,6 +68,7 @@
 
 #include "hexcmap/io/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/reparam/reparameterize.h"
 
 namespace hexcmap {
 
@@ -64,6 +76,12 @@ struct Align_step {
   std::size_t removal = 0;  ///< 1, 2, ...
   std::size_t width = 0, hexes_after = 0, components_after = 0;
   double weight = 0;
+};
+
+/// Where the output's geometry comes from after the removals.
+enum class Align_geometry {
+  reparameterization,  ///< step 3d: re-meshed from the aligned base-complex
+  collapse,            ///< steps 2b-3c only: the collapse's mesh, restored (the Fig. 8a baseline)
 };
 
 struct Align_options {
@@ -97,8 +115,8 @@ struct Align_options {
   /// `hausdorff_target`; step 2b is tried when the result misses one of
   /// the three (and has no inverted hex), and kept when it does better.
   double hausdorff_target = 0.01, sj_min_target = 0.25, sj_mean_target = 0.85;
-  /// Step 2b: split stretched hex sheets until the mesh has about
-  /// `target_hexes` hexes (0: as many as the input), never past 1.15 times
+  /// Step 2b: split stretched hex sheets until the
+  /// mesh has about `target_hexes` hexes (0: as many as the input), never past 1.15 times
   /// that; only sheets whose parallel edges are on average at least
   /// `min_stretch` times the input's edge lengths there are split.
   bool refine = true;
@@ -106,6 +124,8 @@ struct Align_options {
   double min_stretch = 1.25;
   /// Step 3c (with `optimize`).
   bool polish = true;
+  /// Step 3d (with `optimize`; without, the geometry is the collapse's).
+  Align_geometry geometry = Align_geometry::reparameterization;
   std::function<void(const Align_step&)> progress;  ///< after each removal
   std::function<void(const std::string&)> stage;    ///< at the start of each stage
 };
@@ -127,6 +147,14 @@ struct Align_report {
   std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
   std::size_t kept_stretched = 0;  ///< step 2': removals kept on their retry_stretched retry
   bool polished = false;           ///< step 3c's result was kept
+  /// Step 3d: whether its result was kept, what it did, and the collapse
+  /// geometry's numbers on the same removals (hexes, quality, Hausdorff).
+  bool reparameterized = false;
+  Reparam_report reparameterization;
+  std::size_t hexes_collapse = 0;
+  Quality_summary sj_collapse;
+  double hausdorff_collapse = 0;
+  double seconds_reparameterization = 0;
   std::vector<std::string> warnings;  ///< the input's repairs (e.g. a wholly mirrored mesh re-oriented)
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };
@@ -135,7 +163,8 @@ struct Align_report {
 /// (alpha and the targets finite, feature_angle in [0, 180], removal_sj_floor
 /// in [0, 1], beam_width and max_collapses >= 1, min_stretch >= 1), or an
 /// option set for a mode it does not apply to (beam_width / max_collapses
-/// without search; target_hexes without refine; removal_sj_floor,
+/// without search; target_hexes with neither refine nor the
+/// re-parameterization; removal_sj_floor,
 /// retry_stretched and a geometry_rings other than the default outside the
 /// greedy order with optimize and check_each_removal).
 std::string align_options_problem(const Align_options& options);

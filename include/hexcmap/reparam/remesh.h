@@ -4,12 +4,17 @@
 //
 // Steps: the input's base-complex (report/base_complex_info.h) gives the
 // block structure; reparameterize() samples the new mesh with the target
-// count; its boundary vertices go onto the input's (corners where they
-// were, feature-curve points onto the input's feature edges, surface points
-// onto its boundary); where hexes are inverted, untangling with the
-// boundary sliding on the input (geometry/untangle.h); guarded smoothing and
-// polish (geometry/smooth.h), each kept only when it leaves no hex inverted
-// and does not lower the scaled Jacobian minimum.  Then the checks: the
+// count (its boundary points lie on the boundary quads of the mesh it was
+// sampled from); two geometry trials, the better kept (fewer inverted
+// hexes, then the Hausdorff ratio within hausdorff_target, then the higher
+// scaled Jacobian minimum): the sampled points, and the same with the
+// boundary projected onto the reference (corners stay, feature-curve
+// points onto its feature edges, surface points onto its boundary),
+// untangled with the boundary sliding where that inverts hexes
+// (geometry/untangle.h); each then through guarded smoothing and polish
+// (geometry/smooth.h), each stage kept only when it leaves no more hexes
+// inverted and does not lower the scaled Jacobian minimum; coverage repair
+// (cover_reference) where the result misses hausdorff_target.  Then the checks: the
 // output builds into a valid map, its base-complex has the input's nodes,
 // B-edges, B-faces, components and blocks, and its singularity signature
 // (without lengths) is the input's.
@@ -30,6 +35,12 @@ struct Remesh_options {
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
   double feature_angle = 35.0;   ///< degrees; see detect_features
   bool optimize = true;          ///< off: the sampled positions as they are
+  /// The mesh whose boundary and feature curves the geometry slides on and
+  /// the Hausdorff ratio is measured against (its features detected with
+  /// feature_angle); null: the input itself.  `align` passes its input
+  /// while it re-meshes the aligned mesh.
+  const Hex_mesh* reference = nullptr;
+  double hausdorff_target = 0.01;  ///< what the geometry's trials are judged by (see remesh.cpp)
   Stage_callback stage;          ///< at the start of each stage
 };
 
