@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Prints the README's re-parameterization tables (markdown) from hexcmap's JSON.
+
+Runs `hexcmap remesh --json` and `hexcmap align --json` on the meshes of
+Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and keeps each JSON in
+--cache (a run whose JSON is there already is not run again):
+
+  scripts/reparam_tables.py --hexcmap build/hexcmap --cache /tmp/reparam-json
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+LI2012 = "2012 - All-Hex Meshing using Singularity-Restricted Field"
+REMESH = ["bone", "double torus", "ellipsoid", "fandisk", "fertility", "hanger", "impeller", "joint",
+          "rockerarm", "rod", "sculpture"]
+ALIGN = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
+
+
+def mesh_file(datasets, name):
+    folder = os.path.join(datasets, LI2012, name)
+    for f in sorted(os.listdir(folder)):
+        if f.endswith(".mesh") or f.endswith(".vtk"):
+            return os.path.join(folder, f)
+    raise SystemExit(f"no mesh in {folder}")
+
+
+def run(args, cache, key, command):
+    path = os.path.join(cache, key + ".json")
+    if not os.path.exists(path):
+        out = os.path.join(cache, key + ".vtk")
+        r = subprocess.run([args.hexcmap] + command + ["-o", out, "--json", "--force"], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise SystemExit(f"{' '.join(command)}: exit {r.returncode}: {r.stderr}")
+        with open(path, "w") as f:
+            f.write(r.stdout)
+    with open(path) as f:
+        return json.load(f)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--hexcmap", default="build/hexcmap")
+    p.add_argument("--datasets", default=os.environ.get("HEXCMAP_DATASETS"))
+    p.add_argument("--cache", required=True)
+    args = p.parse_args()
+    if not args.datasets:
+        sys.exit("set HEXCMAP_DATASETS or give --datasets")
+    os.makedirs(args.cache, exist_ok=True)
+    print("| mesh | hexes | sheet groups | SJ min input / sampled / final | SJ mean input / final | inverted | Hausdorff | structure | folds | seconds (param + sampling) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name in REMESH:
+        j = run(args, args.cache, "remesh-" + name.replace(" ", "_"), ["remesh", mesh_file(args.datasets, name)])
+        r = j["reparameterization"]
+        print(f"| {name} | {j['hexes_before']} → {j['hexes_after']} | {r['sheet_groups']} | "
+              f"{j['sj_before']['min']:.3f} / {j['sj_sampled']['min']:.3f} / {j['sj_after']['min']:.3f} | "
+              f"{j['sj_before']['mean']:.3f} / {j['sj_after']['mean']:.3f} | {j['inverted_after']} | "
+              f"{j['hausdorff_ratio']:.4f} | {'kept' if j['structure_kept'] else 'CHANGED'} | "
+              f"{r['folded_tets_mean_value']} tets, {r['clamped_points']} clamped | {j['seconds']:.1f} "
+              f"({r['seconds']['parameterization'] + r['seconds']['sampling']:.2f}) |")
+    print()
+    print("| mesh | components | geometry kept | hexes (collapse → re-param.) | SJ min/mean collapse | SJ min/mean re-param. | Hausdorff collapse / re-param. | inverted | seconds (re-param.) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in ALIGN:
+        j = run(args, args.cache, "align-" + name.replace(" ", "_"), ["align", mesh_file(args.datasets, name)])
+        c = j["collapse_geometry"]
+        print(f"| {name} | {j['components_before']} → {j['components_after']} | {j['geometry']} | "
+              f"{j['hexes_before']}: {c['hexes']} → {j['hexes_after']} | {c['sj']['min']:.3f} / {c['sj']['mean']:.3f} | "
+              f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {c['hausdorff_ratio']:.4f} / "
+              f"{j['hausdorff_ratio']:.4f} | {j['inverted_after']} | {j['seconds']:.0f} "
+              f"({j['stage_seconds']['reparameterization']:.1f}) |")
+
+
+if __name__ == "__main__":
+    main()
