@@ -15,11 +15,14 @@ import sys
 
 LI2012 = "2012 - All-Hex Meshing using Singularity-Restricted Field"
 REMESH = ["bone", "double torus", "ellipsoid", "fandisk", "fertility", "hanger", "impeller", "joint",
-          "rockerarm", "rod", "sculpture"]
+          "rockerarm", "rod", "sculpture", "sculpture/sculpture-B.mesh"]
 ALIGN = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
 
 
 def mesh_file(datasets, name):
+    """The mesh of a folder (its first), or a file named by its path in LI2012."""
+    if name.endswith(".mesh"):
+        return os.path.join(datasets, LI2012, name)
     folder = os.path.join(datasets, LI2012, name)
     for f in sorted(os.listdir(folder)):
         if f.endswith(".mesh") or f.endswith(".vtk"):
@@ -52,9 +55,10 @@ def main():
     print("| mesh | hexes | sheet groups | SJ min input / sampled / final | SJ mean input / final | inverted | Hausdorff | structure | folds | seconds (param + sampling) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in REMESH:
-        j = run(args, args.cache, "remesh-" + name.replace(" ", "_"), ["remesh", mesh_file(args.datasets, name)])
+        j = run(args, args.cache, "remesh-" + name.replace(" ", "_").replace("/", "-"),
+                ["remesh", mesh_file(args.datasets, name)])
         r = j["reparameterization"]
-        print(f"| {name} | {j['hexes_before']} → {j['hexes_after']} | {r['sheet_groups']} | "
+        print(f"| {os.path.basename(name).removesuffix('.mesh')} | {j['hexes_before']} → {j['hexes_after']} | {r['sheet_groups']} | "
               f"{j['sj_before']['min']:.3f} / {j['sj_sampled']['min']:.3f} / {j['sj_after']['min']:.3f} | "
               f"{j['sj_before']['mean']:.3f} / {j['sj_after']['mean']:.3f} | {j['inverted_after']} | "
               f"{j['hausdorff_ratio']:.4f} | {'kept' if j['structure_kept'] else 'CHANGED'} | "

@@ -50,7 +50,7 @@ target_link_libraries(test_reparam PRIVATE hexcmap::hexcmap Eigen3::Eigen rapidc
 gtest_discover_tests(test_reparam DISCOVERY_TIMEOUT 60)
 
 # The published meshes (skipped unless HEXCMAP_DATASETS is set).
-add_executable(test_datasets datasets/test_li2012.cpp datasets/test_hexalab_archive.cpp)
+add_executable(test_datasets datasets/test_li2012.cpp datasets/test_li2012_remesh.cpp datasets/test_hexalab_archive.cpp)
 target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_datasets DISCOVERY_TIMEOUT 60)
 
