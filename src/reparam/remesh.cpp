@@ -31,7 +31,8 @@ bool no_worse(const Quality_summary& a, const Quality_summary& b) {
 }
 
 /// A finished geometry, compared by fewer inverted hexes, then meeting the
-/// Hausdorff target, then the higher scaled Jacobian minimum.
+/// Hausdorff target, then (both meeting it) the higher scaled Jacobian
+/// minimum or (both missing it) the smaller Hausdorff ratio.
 struct Trial {
   Hex_mesh mesh;
   Quality_summary quality;
@@ -39,7 +40,7 @@ struct Trial {
   bool better_than(const Trial& o, double target) const {
     if (quality.inverted != o.quality.inverted) return quality.inverted < o.quality.inverted;
     if ((hausdorff <= target) != (o.hausdorff <= target)) return hausdorff <= target;
-    return quality.min > o.quality.min;
+    return hausdorff <= target ? quality.min > o.quality.min : hausdorff < o.hausdorff;
   }
 };
 

@@ -123,6 +123,29 @@ TEST(Reparameterize, AFoldedBlockIsCountedAndSolvedAgainWithUniformWeights) {
   EXPECT_EQ(out.mesh.hexes.size(), 64u);
 }
 
+TEST(Reparameterize, FoldedFacesAreCountedAndSolvedAgainWithUniformWeights) {
+  // Mean value weights on a face are positive, yet over 8 neighbours (both
+  // diagonals of each quad) the map can fold where the face is tangled:
+  // the inner vertices of a 4 x 4 x 1 grid's two faces moved at random by
+  // up to 1.5 edges.  Some of the first 50 such meshes fold; on each, the
+  // uniform 4-neighbour weights (a Tutte map onto the square) leave none.
+  std::size_t folding = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    Hex_mesh m = generate::grid(4, 4, 1);
+    std::mt19937_64 rng(seed);
+    const auto shift = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53 * 3 - 1.5; };
+    for (Point3& p : m.points)
+      if (p[0] > 0 && p[0] < 4 && p[1] > 0 && p[1] < 4) p[0] += shift(), p[1] += shift();
+    Reparam_report r;
+    reparameterize_own(m, 16, r);
+    if (r.folded_triangles_mean_value == 0) continue;
+    ++folding;
+    EXPECT_GE(r.fallback_faces, 1u) << seed;
+    EXPECT_EQ(r.folded_triangles, 0u) << seed;
+  }
+  EXPECT_GT(folding, 0u);
+}
+
 TEST(Reparameterize, ABlockStructureWithAWrongLatticeIsRefused) {
   Hex_mesh m = generate::grid(2, 2, 2);
   Base_complex_info b = analyze_base_complex(m);
