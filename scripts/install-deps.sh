@@ -10,6 +10,7 @@ packages=(
   gmsh
   coq
   clang libclang-rt-14-dev
+  libjs-three chromium python3
 )
 missing=()
 for p in "${packages[@]}"; do

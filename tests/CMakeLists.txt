@@ -70,3 +70,25 @@ target_compile_definitions(test_gmsh PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_
                            HEXCMAP_GMSH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gmsh")
 add_dependencies(test_gmsh hexcmap_cli)
 gtest_discover_tests(test_gmsh DISCOVERY_TIMEOUT 60)
+
+# `hexcmap view`: the command end to end (bad input, what the page holds),
+# and the page in headless Chromium (tests/view/test_view_page.py: screenshots
+# and DOM checked; pages broken on purpose must fail those checks; skipped,
+# exit 77, when chromium is not on PATH).
+add_executable(test_view_cli view/test_view_cli.cpp)
+target_include_directories(test_view_cli PRIVATE cli)
+target_link_libraries(test_view_cli PRIVATE hexcmap_io hexcmap_generate nlohmann_json::nlohmann_json
+                      GTest::gtest_main hexcmap_warnings)
+target_compile_definitions(test_view_cli PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_cli>")
+add_dependencies(test_view_cli hexcmap_cli)
+gtest_discover_tests(test_view_cli DISCOVERY_TIMEOUT 60)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME ViewPage.InChromium
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_page.py $<TARGET_FILE:hexcmap_cli>)
+  add_test(NAME ViewPage.BrokenPagesFailTheChecks
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_page.py $<TARGET_FILE:hexcmap_cli> --faults)
+  set_tests_properties(ViewPage.InChromium ViewPage.BrokenPagesFailTheChecks PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  message(WARNING "python3 not found: the ViewPage browser tests are not added")
+endif()

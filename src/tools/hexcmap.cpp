@@ -1,5 +1,5 @@
 // hexcmap -- command-line tool.  Subcommands: info, base-complex, sheets,
-// align, convert, generate.
+// align, remesh, convert, generate, view.
 // Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
 // mesh); 2 usage error (bad arguments, an output path that cannot be written
 // or would overwrite an input), found before any work; 3 internal error (a
@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -35,6 +36,7 @@
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"
 #include "hexcmap/report/sheets_info.h"
+#include "hexcmap/view/page.h"
 
 namespace {
 
@@ -499,10 +501,10 @@ CLI::Validator whole_in(std::int64_t lo, std::int64_t hi) {
 /// the extension (.mesh or .vtk); the directory must take a new file; an
 /// output must not be an input or another output unless --force.
 int check_outputs(const std::vector<std::string>& inputs, const std::vector<std::pair<std::string, const char*>>& outputs,
-                  bool force) {
+                  bool force, std::string (*output_problem)(const std::string&) = io::output_problem) {
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const auto& [path, what] = outputs[i];
-    if (const std::string problem = io::output_problem(path); !problem.empty()) {
+    if (const std::string problem = output_problem(path); !problem.empty()) {
       std::cerr << "hexcmap: cannot write " << what << " '" << path << "': " << problem << "\n";
       return usage;
     }
@@ -523,7 +525,7 @@ int check_outputs(const std::vector<std::string>& inputs, const std::vector<std:
   return ok;
 }
 
-const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "remesh", "convert", "generate"};
+const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "remesh", "convert", "generate", "view"};
 
 /// The most hexes `generate` writes: its arrays and file stay within a few GB.
 constexpr double max_generated_hexes = 1e8;
@@ -663,6 +665,16 @@ int main(int argc, char** argv) {
   gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
   add_force(gen);
 
+  std::string aligned_in, title;
+  auto* view_cmd = mesh_command(app, "view",
+                                "write one self-contained HTML page of a mesh's structure (with ALIGNED: the pair "
+                                "side by side and its Table 1 row)",
+                                rd);
+  view_cmd->add_option("ALIGNED", aligned_in, "aligned mesh (.mesh or .vtk) to show beside MESH");
+  view_cmd->add_option("-o,--output", out, "the page (.html)")->required();
+  view_cmd->add_option("--title", title, "the page's title (default: the file names)");
+  add_force(view_cmd);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -675,8 +687,16 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, const char*>> outputs;
   if (!out.empty()) outputs.emplace_back(out, "the output");
   if (!paraview.empty()) outputs.emplace_back(paraview, "the --paraview output");
-  const std::vector<std::string> inputs = *gen ? std::vector<std::string>{} : std::vector<std::string>{rd.in};
-  if (const int code = check_outputs(inputs, outputs, force); code != ok) return code;
+  std::vector<std::string> inputs = *gen ? std::vector<std::string>{} : std::vector<std::string>{rd.in};
+  if (!aligned_in.empty()) inputs.push_back(aligned_in);
+  if (const int code = check_outputs(inputs, outputs, force, *view_cmd ? view::page_output_problem : io::output_problem);
+      code != ok)
+    return code;
+  if (*view_cmd)
+    if (const std::string why = view::page_unavailable(); !why.empty()) {
+      std::cerr << "hexcmap: view: " << why << "\n";
+      return refused;
+    }
 
   if (*align_cmd) {
     for (const auto& [given, flag] : {std::pair{align_options.removal_sj_floor > 0, "--removal-sj-floor"},
@@ -753,6 +773,37 @@ int main(int argc, char** argv) {
         l.read.warnings.push_back(split.summary());
         if (*align_cmd) std::cerr << "hexcmap: warning: " << split.summary() << "\n";
       }
+    if (*view_cmd) {  // the analyses of both meshes, then the page, all or nothing
+      const auto name = [](const std::string& path) { return std::filesystem::path(path).filename().string(); };
+      const Stage_callback stages = [&](const std::string& stage) {
+        if (rd.progress) std::cerr << "[hexcmap] " << stage << " ...\n";
+      };
+      std::vector<view::Page_mesh> meshes;
+      meshes.push_back(view::prepare_page_mesh(std::move(l.mesh), name(in), stages));
+      if (!aligned_in.empty()) {
+        Loaded a = load(aligned_in, rd.limits);
+        if (rd.split_nonmanifold)
+          if (const Split_report split = split_nonmanifold(a.mesh); split.changed())
+            std::cerr << "hexcmap: warning: " << aligned_in << ": " << split.summary() << "\n";
+        try {
+          meshes.push_back(view::prepare_page_mesh(std::move(a.mesh), name(aligned_in), stages));
+        } catch (const Build_error& e) {
+          std::cerr << "hexcmap: " << aligned_in << ": " << e.what() << " (hex and vertex ids count from 0 in file order)\n";
+          return bad_input;
+        }
+      }
+      std::vector<const view::Page_mesh*> shown;
+      for (const auto& m : meshes) {
+        if (!m.problem.empty()) {
+          std::cerr << "hexcmap: " << m.name << ": " << m.problem << "; nothing written" << report_hint << "\n";
+          return internal;
+        }
+        shown.push_back(&m);
+      }
+      const view::Page_report r = view::write_page(out, shown, {title});
+      std::cout << (json ? view::report_json(r, out) : view::report_text(r, out));
+      return ok;
+    }
     if (*convert) {
       // Check first: never write a mesh that hexcmap could not read back.
       for (const auto& w : check_hex_mesh(l.mesh)) std::cerr << "hexcmap: warning: " << w << "\n";
