@@ -21,7 +21,9 @@ cmake --build build-asan -j "$jobs"
 # The sanitizers look for memory and undefined-behaviour errors, not for
 # counterexamples: 25 RapidCheck cases per property there (100 in stage 1).
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-   RC_PARAMS="${RC_PARAMS:-max_success=25}" ctest --output-on-failure -j "$jobs" -E "Li2012")
+   RC_PARAMS="${RC_PARAMS:-max_success=25}" ctest --output-on-failure -j "$jobs" -E "Li2012|ViewPage")
+# (ViewPage: the page's JavaScript in Chromium; the C++ of `hexcmap view` runs
+# under the sanitizers in test_view_cli.)
 
 fuzz/run.sh "${HEXCMAP_FUZZ_SECONDS:-30}"
 echo "test.sh: all stages passed"
