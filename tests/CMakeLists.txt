@@ -92,3 +92,10 @@ if(Python3_Interpreter_FOUND)
 else()
   message(WARNING "python3 not found: the ViewPage browser tests are not added")
 endif()
+
+# Yen's k shortest loopless paths (graph/yen_ksp.h, header-only, on
+# Boost.Graph) against brute-force enumeration of simple paths.
+add_executable(test_graph graph/test_yen_ksp.cpp)
+target_include_directories(test_graph PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_graph PRIVATE Boost::boost rapidcheck rapidcheck_gtest GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_graph DISCOVERY_TIMEOUT 60)
