@@ -280,7 +280,7 @@ std::vector<double> link_weights(const Point3& center, const std::array<Point3, 
 Eigen::MatrixXd solve_system(const Sparse& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess) {
   if (a.rows() == 0) return Eigen::MatrixXd(0, b.cols());
   if (a.rows() > 2000) {
-    Eigen::BiCGSTAB<Sparse, Eigen::IncompleteLUT<double>> it;
+    Eigen::BiCGSTAB<Sparse> it;  // Jacobi-preconditioned: an incomplete LU costs more than the solve on 3D stencils
     it.setTolerance(1e-11);
     it.compute(a);
     if (it.info() == Eigen::Success) {

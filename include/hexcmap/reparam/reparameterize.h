@@ -14,8 +14,9 @@
 //    interior vertices by Ju-Schaefer-Warren 3D mean value weights over the
 //    link of their 8 hexes (24 quads, each cut into 4 triangles at its
 //    centroid, whose weight goes to the quad's corners), its boundary fixed
-//    by its B-faces, onto [0, 1]^3 (BiCGSTAB with an incomplete LU, sparse
-//    LU if that does not converge).
+//    by its B-faces, onto [0, 1]^3 (Jacobi-preconditioned BiCGSTAB from the
+//    lattice coordinates, sparse LU if that does not converge; small
+//    systems by sparse LU).
 // 3. Folds.  Each hex of a block is cut into 24 tets, one per edge of each
 //    of its quads, with the quad's centroid and the hex's (the split of the
 //    authors' code); each B-face quad into 4 triangles at its centroid.  A
