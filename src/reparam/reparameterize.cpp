@@ -587,6 +587,20 @@ class Reparameterization {
     return count_folds(f);
   }
 
+  /// Calls fn(index of the lattice point in `l`, index in the face's own
+  /// grid of P x Q cells, p fastest) for each lattice point on face f of a
+  /// block, read through the block's view `fv` of that face.
+  template <class Fn>
+  static void walk_face(const Block_lattice& l, int f, const Face_view& fv, int P, int Q, Fn&& fn) {
+    const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
+    for (int j = 0; j <= l.size[qa]; ++j)
+      for (int i = 0; i <= l.size[pa]; ++i) {
+        const auto [x, y] = fv.sym.apply(i, j, P, Q);
+        const auto c = lattice_coords(n, side * l.size[n], pa, i, qa, j);
+        fn(l.index(c[0], c[1], c[2]), static_cast<std::size_t>(y) * (P + 1) + x);
+      }
+  }
+
   void parameterize_block(std::size_t b) {
     const Block_lattice& l = blocks_[b];
     std::vector<Param3>& u = block_params_[b];
@@ -595,14 +609,11 @@ class Reparameterization {
       const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
       const Face_view& fv = block_faces_[b][f];
       const B_face& face = faces_[fv.id];
-      for (int j = 0; j <= l.size[qa]; ++j)
-        for (int i = 0; i <= l.size[pa]; ++i) {
-          const auto [x, y] = fv.sym.apply(i, j, face.P, face.Q);
-          const Param2 st = fv.sym.view_param(face.st[static_cast<std::size_t>(y) * (face.P + 1) + x]);
-          const auto c = lattice_coords(n, side * l.size[n], pa, i, qa, j);
-          Param3& p = u[l.index(c[0], c[1], c[2])];
-          p[n] = side, p[pa] = st[0], p[qa] = st[1];
-        }
+      walk_face(l, f, fv, face.P, face.Q, [&](std::size_t at, std::size_t on_face) {
+        const Param2 st = fv.sym.view_param(face.st[on_face]);
+        Param3& p = u[at];
+        p[n] = side, p[pa] = st[0], p[qa] = st[1];
+      });
     }
     if (l.size[0] < 2 || l.size[1] < 2 || l.size[2] < 2) {
       report_.folded_tets += count_folds(b);
@@ -823,12 +834,11 @@ class Reparameterization {
   int count_of(int group, double w) const {
     return std::max(1, static_cast<int>(std::lround(w * delta_[group])));
   }
+  /// The hexes with every group's count at weight w.
   std::size_t estimate(double w) const {
-    std::size_t n = 0;
-    for (const auto& be : block_edges_)
-      n += static_cast<std::size_t>(count_of(edges_[be[0].id].group, w)) * count_of(edges_[be[4].id].group, w) *
-           count_of(edges_[be[8].id].group, w);
-    return n;
+    std::vector<int> n(delta_.size());
+    for (std::size_t g = 0; g < n.size(); ++g) n[g] = count_of(static_cast<int>(g), w);
+    return estimate(n);
   }
 
   std::uint32_t add_point(const Point3& p, Vertex_role role) {
@@ -916,15 +926,10 @@ class Reparameterization {
     for (int axis = 0; axis < 3; ++axis) o.size[axis] = edges_[block_edges_[b][4 * axis].id].n;
     o.vertices.assign(static_cast<std::size_t>(o.size[0] + 1) * (o.size[1] + 1) * (o.size[2] + 1), ~0u);
     for (int f = 0; f < 6; ++f) {
-      const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
       const Face_view& fv = block_faces_[b][f];
       const B_face& face = faces_[fv.id];
-      for (int j = 0; j <= o.size[qa]; ++j)
-        for (int i = 0; i <= o.size[pa]; ++i) {
-          const auto [x, y] = fv.sym.apply(i, j, face.np, face.nq);
-          const auto c = lattice_coords(n, side * o.size[n], pa, i, qa, j);
-          o.vertices[o.index(c[0], c[1], c[2])] = face.samples[static_cast<std::size_t>(y) * (face.np + 1) + x];
-        }
+      walk_face(o, f, fv, face.np, face.nq,
+                [&](std::size_t at, std::size_t on_face) { o.vertices[at] = face.samples[on_face]; });
     }
     if (o.size[0] >= 2 && o.size[1] >= 2 && o.size[2] >= 2) {
       const Cells<3> cells = block_cells(b);

@@ -482,6 +482,13 @@ CLI::Validator finite_in(double lo, double hi) {
       "FINITE in [" + fixed(lo, 0) + ", " + (std::isinf(hi) ? std::string("inf") : fixed(hi, 0)) + "]");
 }
 
+/// --feature-angle of the commands that detect boundary features.
+void add_feature_angle(CLI::App* c, double& degrees) {
+  c->add_option("--feature-angle", degrees,
+                "dihedral angle (degrees) above which a boundary edge is a feature (default 35)")
+      ->check(finite_in(0, 180));
+}
+
 /// A whole number in [lo, hi], written in digits (CLI11 would let a number
 /// beyond the type's range through).
 CLI::Validator whole_in(std::int64_t lo, std::int64_t hi) {
@@ -595,9 +602,7 @@ int main(int argc, char** argv) {
   align_cmd->add_option("--beam", beam, "beam width of --order search (default 1)")->check(whole_in(1, 1000000));
   align_cmd->add_option("--budget", budget, "trial collapses of --order search (default 400)")
       ->check(whole_in(1, 100000000));
-  align_cmd->add_option("--feature-angle", align_options.feature_angle,
-                        "dihedral angle (degrees) above which a boundary edge is a feature (default 35)")
-      ->check(finite_in(0, 180));
+  add_feature_angle(align_cmd, align_options.feature_angle);
   align_cmd->add_flag("--no-optimize", no_optimize, "skip the geometry step (positions as the collapse leaves them)");
   bool no_refine = false, no_polish = false;
   std::string geometry = "reparameterization";
@@ -640,9 +645,7 @@ int main(int argc, char** argv) {
   remesh_cmd->add_option("-o,--output", out, "re-meshed mesh (.mesh or .vtk)")->required();
   remesh_cmd->add_option("--target-hexes", remesh_target, "hex count to aim at (default: the input's)")
       ->check(whole_in(1, 100000000));
-  remesh_cmd->add_option("--feature-angle", remesh_options.feature_angle,
-                         "dihedral angle (degrees) above which a boundary edge is a feature (default 35)")
-      ->check(finite_in(0, 180));
+  add_feature_angle(remesh_cmd, remesh_options.feature_angle);
   remesh_cmd->add_flag("--no-optimize", remesh_no_optimize,
                        "write the sampled positions as they are (no projection, untangling or smoothing)");
   add_force(remesh_cmd);
