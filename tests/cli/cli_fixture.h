@@ -75,4 +75,12 @@ class Cli : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+/// The bytes of a file ("" when it cannot be read).
+inline std::string file_contents(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
 }  // namespace hexcmap::cli_test

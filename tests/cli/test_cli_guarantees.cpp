@@ -17,14 +17,9 @@ namespace {
 
 using hexcmap::cli_test::Cli;
 using hexcmap::cli_test::Cli_run;
+using hexcmap::cli_test::file_contents;
 namespace fs = std::filesystem;
 
-std::string contents(const std::string& file) {
-  std::ifstream f(file, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 bool has(const std::string& text, const std::string& piece) { return text.find(piece) != std::string::npos; }
 
@@ -45,8 +40,8 @@ TEST_F(Cli, EveryWrittenFileReadsBackWithTheSameHexesAndPoints) {
       EXPECT_EQ(nlohmann::json::parse(r.out)["valid"], true) << f;
       expect_same_arrays("in.mesh", fs::path(f).filename().string());
     }
-    EXPECT_EQ(has(contents(info), "MeshVersionFormatted"), ext == ".mesh") << "info -o " << ext;
-    EXPECT_EQ(has(contents(base), "Edges"), ext == ".mesh");
+    EXPECT_EQ(has(file_contents(info), "MeshVersionFormatted"), ext == ".mesh") << "info -o " << ext;
+    EXPECT_EQ(has(file_contents(base), "Edges"), ext == ".mesh");
     const std::string aligned = path("al" + ext), pv = path("pv" + ext);
     ASSERT_EQ(run("align " + path("in.mesh") + " -o " + aligned + " --paraview " + pv).status, 0);
     expect_same_arrays(fs::path(aligned).filename().string(), fs::path(pv).filename().string());
@@ -74,7 +69,7 @@ TEST_F(Cli, AnOutputNamedLikeNoFormatIsAUsageErrorBeforeAnyWork) {
 
 TEST_F(Cli, AnOutputOverTheInputOrAnotherOutputIsRefusedUnlessForced) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("in.mesh")).status, 0);
-  const std::string before = contents(path("in.mesh"));
+  const std::string before = file_contents(path("in.mesh"));
   for (const std::string cmd : {"info", "base-complex", "align"}) {
     const Cli_run r = run(cmd + " " + path("in.mesh") + " -o " + path("in.mesh"));
     EXPECT_EQ(r.status, 2) << cmd;
@@ -85,7 +80,7 @@ TEST_F(Cli, AnOutputOverTheInputOrAnotherOutputIsRefusedUnlessForced) {
   fs::create_symlink(path("in.mesh"), path("link.mesh"));
   EXPECT_EQ(run("info " + path("in.mesh") + " -o " + path("link.mesh")).status, 2);
   EXPECT_EQ(run("info " + path("in.mesh") + " -o " + (dir_ / "." / "in.mesh").string()).status, 2);
-  EXPECT_EQ(contents(path("in.mesh")), before);
+  EXPECT_EQ(file_contents(path("in.mesh")), before);
   const Cli_run twice = run("align " + path("in.mesh") + " -o " + path("a.vtk") + " --paraview " + path("a.vtk"));
   EXPECT_EQ(twice.status, 2);
   EXPECT_TRUE(has(twice.err, "--paraview")) << twice.err;
@@ -177,7 +172,7 @@ TEST_F(Cli, TheProcessKeepsItsNameWhileItRuns) {
     ::_exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
-  const std::string comm = contents("/proc/" + std::to_string(pid) + "/comm");
+  const std::string comm = file_contents("/proc/" + std::to_string(pid) + "/comm");
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_EQ(comm, "hexcmap\n");

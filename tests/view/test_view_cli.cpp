@@ -10,14 +10,9 @@ namespace {
 
 using hexcmap::cli_test::Cli;
 using hexcmap::cli_test::Cli_run;
+using hexcmap::cli_test::file_contents;
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 /// Only the test's own files: no "X.tmp.PID.N" temporary left.
 void expect_no_temporaries(const fs::path& dir) {
@@ -30,7 +25,7 @@ TEST_F(Cli, ViewWritesOneSelfContainedPage) {
   const Cli_run r = run("view " + path("c.mesh") + " -o " + path("c.html") + " --title 'A <column>'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + path("c.html")), std::string::npos) << r.out;
-  const std::string page = read_text(path("c.html"));
+  const std::string page = file_contents(path("c.html"));
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(page.find("</html>"), std::string::npos);
   // Nothing fetched: no external script, style sheet, image or frame.
@@ -68,7 +63,7 @@ TEST_F(Cli, ViewOfAPairHasTheTableOneRowOfAlign) {
   ASSERT_EQ(vj["meshes"].size(), 2u);
   EXPECT_EQ(vj["meshes"][1]["components"], aj["components_after"]);
   EXPECT_EQ(vj["bytes"].get<std::size_t>(), fs::file_size(path("p.html")));
-  const std::string page = read_text(path("p.html"));
+  const std::string page = file_contents(path("p.html"));
   EXPECT_NE(page.find("id=\"table1\""), std::string::npos);
   const std::string cell = "data-key=\"components_after\" data-value=\"" + aj["components_after"].dump() + "\"";
   EXPECT_NE(page.find(cell), std::string::npos) << cell;
@@ -100,7 +95,7 @@ TEST_F(Cli, ViewRefusesBadOutputsBeforeAnyWork) {
 TEST_F(Cli, ViewOfBadInputWritesNothingAndKeepsAnOldPage) {
   ASSERT_EQ(run("generate grid 2 2 2 -o " + path("g.mesh")).status, 0);
   ASSERT_EQ(run("view " + path("g.mesh") + " -o " + path("g.html")).status, 0);
-  const std::string before = read_text(path("g.html"));
+  const std::string before = file_contents(path("g.html"));
   // A missing file, a malformed file, a mesh with a mirrored hex (not a
   // manifold 3-map), as the first or as the aligned mesh: exit 1, the
   // error names the file, the old page stays as it was.
@@ -117,7 +112,7 @@ TEST_F(Cli, ViewOfBadInputWritesNothingAndKeepsAnOldPage) {
       const Cli_run r = run("view " + args + " -o " + path("g.html"));
       EXPECT_EQ(r.status, 1) << culprit << " " << second << ": " << r.err;
       EXPECT_NE(r.err.find(culprit), std::string::npos) << r.err;
-      EXPECT_EQ(read_text(path("g.html")), before) << culprit;
+      EXPECT_EQ(file_contents(path("g.html")), before) << culprit;
       const Cli_run fresh = run("view " + args + " -o " + path("new.html"));
       EXPECT_EQ(fresh.status, 1);
       EXPECT_FALSE(fs::exists(path("new.html"))) << culprit;

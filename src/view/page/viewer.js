@@ -61,6 +61,15 @@
 
   // ---- one mesh ------------------------------------------------------------
 
+  // An indexed triangle geometry: attributes maps a name to 3 floats per vertex.
+  function triangles(attributes, index) {
+    var g = new THREE.BufferGeometry();
+    for (var name in attributes) g.setAttribute(name, new THREE.BufferAttribute(attributes[name], 3));
+    g.setIndex(new THREE.BufferAttribute(index, 1));
+    g.computeBoundingSphere();
+    return g;
+  }
+
   function Mesh(data, frame) {
     var b = data.buffers, i, k;
     this.data = data;
@@ -109,6 +118,16 @@
     this.bedges = null;
     this.quadHex = null;
   }
+
+  // Puts `object` into the scene as this[key], in place of (and disposing) the one it replaces.
+  Mesh.prototype.replace = function (key, object) {
+    if (this[key]) {
+      this.scene.remove(this[key]);
+      this[key].geometry.dispose();
+    }
+    this[key] = object;
+    this.scene.add(object);
+  };
 
   Mesh.prototype.distance = function (a, b) {
     var p = this.points, dx = p[3 * a] - p[3 * b], dy = p[3 * a + 1] - p[3 * b + 1], dz = p[3 * a + 2] - p[3 * b + 2];
@@ -168,18 +187,7 @@
       index[6 * s] = v; index[6 * s + 1] = v + 1; index[6 * s + 2] = v + 2;
       index[6 * s + 3] = v; index[6 * s + 4] = v + 2; index[6 * s + 5] = v + 3;
     }
-    var g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-    g.setAttribute('normal', new THREE.BufferAttribute(nor, 3));
-    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
-    g.setIndex(new THREE.BufferAttribute(index, 1));
-    g.computeBoundingSphere();
-    if (this.surface) {
-      this.scene.remove(this.surface);
-      this.surface.geometry.dispose();
-    }
-    this.surface = new THREE.Mesh(g, material);
-    this.scene.add(this.surface);
+    this.replace('surface', new THREE.Mesh(triangles({position: pos, normal: nor, color: col}, index), material));
     this.shownQuads = nq;
   };
 
@@ -221,18 +229,8 @@
         }
       }
     }
-    var g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
-    g.setIndex(new THREE.BufferAttribute(index, 1));
-    g.computeBoundingSphere();
-    if (this.tubes) {
-      this.scene.remove(this.tubes);
-      this.tubes.geometry.dispose();
-    }
-    this.tubes = new THREE.Mesh(g, material);
+    this.replace('tubes', new THREE.Mesh(triangles({position: pos, color: col}, index), material));
     this.tubes.renderOrder = 10;
-    this.scene.add(this.tubes);
   };
 
   Mesh.prototype.buildBedges = function (material) {
