@@ -778,6 +778,7 @@ class Reparameterization {
     std::vector<int> members(groups, 0);
     for (const B_edge& e : edges_) delta_[e.group] += e.length / mean_edge, ++members[e.group];
     for (int g = 0; g < groups; ++g) delta_[g] = std::max(delta_[g] / members[g], 1e-12);
+    merge_equal_deltas();
     const std::size_t target = options_.target_hexes ? options_.target_hexes : mesh_.hexes.size();
     report_.target_hexes = target;
     double volume_sum = 0;
@@ -797,31 +798,71 @@ class Reparameterization {
     report_.w = take_below ? lo : hi;
     group_n_.assign(groups, 0);
     for (int g = 0; g < groups; ++g) group_n_[g] = count_of(g, report_.w);
-    // One group at a time by one hex edge, the move that brings the count
-    // closest to the target first (ties: the least relative change from
-    // w delta), while a move brings it closer.
+    // One class of equal-length groups at a time by one hex edge each, the
+    // move that brings the count closest to the target first (ties: the
+    // least relative change from w delta, then the move that adds), while a
+    // move brings it closer. Groups of one length move together, so the
+    // sizes are those of the geometry, not of its labelling: a symmetric
+    // mesh stays symmetric.
+    const std::vector<std::vector<int>> classes = equal_delta_classes();
     std::size_t hexes = estimate(group_n_);
     const auto gap = [&](std::size_t n) { return n > target ? n - target : target - n; };
+    const auto move = [&](const std::vector<int>& c, int step) {
+      for (const int g : c) group_n_[g] += step;
+    };
     while (hexes != target) {
-      int best_group = -1, best_step = 0;
+      int best_class = -1, best_step = 0;
       std::size_t best_count = hexes;
       double best_change = 0;
-      for (int g = 0; g < groups; ++g)
+      for (std::size_t c = 0; c < classes.size(); ++c)
         for (const int step : {-1, 1}) {
+          const int g = classes[c].front();
           if (group_n_[g] + step < 1) continue;
-          group_n_[g] += step;
+          move(classes[c], step);
           const std::size_t n = estimate(group_n_);
-          group_n_[g] -= step;
+          move(classes[c], -step);
           const double change = std::abs((group_n_[g] + step) / (report_.w * delta_[g]) - 1);
-          if (gap(n) < gap(best_count) || (best_group >= 0 && gap(n) == gap(best_count) && change < best_change))
-            best_group = g, best_step = step, best_count = n, best_change = change;
+          const bool tied = best_class >= 0 && gap(n) == gap(best_count);
+          const bool less_change = change < best_change - relative_tie * best_change;
+          const bool same_change = !less_change && change <= best_change + relative_tie * best_change;
+          if (gap(n) < gap(best_count) || (tied && (less_change || (same_change && step > best_step))))
+            best_class = static_cast<int>(c), best_step = step, best_count = n, best_change = change;
         }
-      if (best_group < 0) break;
-      group_n_[best_group] += best_step;
+      if (best_class < 0) break;
+      move(classes[best_class], best_step);
       hexes = best_count;
     }
     report_.estimated_hexes = hexes;
     for (B_edge& e : edges_) e.n = group_n_[e.group];
+  }
+
+  /// Relative difference below which two lengths or changes count as equal:
+  /// far above the rounding of sums and rigid motions (1e-16 relative),
+  /// far below any difference of edge lengths a mesh means.
+  static constexpr double relative_tie = 1e-9;
+
+  /// Gives groups whose representative lengths differ only by rounding one
+  /// bit-identical length (the smallest of them), so that they round
+  /// together and the sizes do not depend on the order of the sums, that
+  /// is on the mesh's labelling or frame.
+  void merge_equal_deltas() {
+    std::vector<int> order(delta_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return delta_[a] < delta_[b]; });
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      const double previous = delta_[order[i - 1]];
+      if (delta_[order[i]] - previous <= relative_tie * previous) delta_[order[i]] = previous;
+    }
+  }
+
+  /// The groups in classes of one representative length, each class in
+  /// group order, the classes by increasing length.
+  std::vector<std::vector<int>> equal_delta_classes() const {
+    std::map<double, std::vector<int>> by_length;
+    for (std::size_t g = 0; g < delta_.size(); ++g) by_length[delta_[g]].push_back(static_cast<int>(g));
+    std::vector<std::vector<int>> classes;
+    for (auto& [length, groups] : by_length) classes.push_back(std::move(groups));
+    return classes;
   }
 
   std::size_t estimate(const std::vector<int>& n) const {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 #include <Eigen/Dense>
 
@@ -97,12 +98,25 @@ TEST(Reparameterize, SizingTakesTheCountClosestToTheTarget) {
   EXPECT_NEAR(r.w_eq3, 2.0, 1e-12);
   EXPECT_EQ(r.sheet_groups, 3u);
   // N = 1500: w from eq. 3 is cbrt(1.5) = 1.145; 11^3 = 1331 is 169 away,
-  // 12^3 = 1728 is 228 away: the bisection keeps 11 per axis; then one
-  // axis to 12 gives 1452 (48 away), a second 1584 (84 away): it stops.
+  // 12^3 = 1728 is 228 away: the bisection keeps 11 per axis. The three
+  // groups have one length, so they move together, and 12^3 is farther:
+  // the cube stays a cube.
   out = reparameterize_own(m, 1500, r);
   EXPECT_NEAR(r.w_eq3, std::cbrt(1.5), 1e-12);
+  EXPECT_EQ(out.mesh.hexes.size(), 1331u);
+  // A 10 x 10 x 11 grid: w = cbrt(1500 / 1100) = 1.109 gives 11 x 11 x 12 =
+  // 1452 (48 away); 13 along z gives 1573 (73 away), 12 along x and y 1728:
+  // it stops at 1452.
+  Hex_mesh box = generate::grid(10, 10, 11);
+  out = reparameterize_own(box, 1500, r);
   EXPECT_EQ(r.estimated_hexes, 1452u);
   EXPECT_EQ(out.mesh.hexes.size(), 1452u);
+  // A 10 x 10 x 30 grid, N = 3400: at w = 1.05 the counts jump together
+  // from 10 x 10 x 31 = 3100 to 11 x 11 x 32 = 3872; the bisection keeps
+  // 3100 (300 away), then z moves by one three times: 3200, 3300, 3400.
+  Hex_mesh slab = generate::grid(10, 10, 30);
+  out = reparameterize_own(slab, 3400, r);
+  EXPECT_EQ(out.mesh.hexes.size(), 3400u);
   // The least the sizing gives is one hex per B-edge.
   out = reparameterize_own(m, 1, r);
   EXPECT_EQ(out.mesh.hexes.size(), 1u);
@@ -181,6 +195,34 @@ std::pair<std::vector<double>, std::vector<double>> invariants(const Hex_mesh& m
   std::sort(volumes.begin(), volumes.end());
   std::sort(sj.begin(), sj.end());
   return {volumes, sj};
+}
+
+// Groups of one length up to rounding get one count, and ties go the same
+// way in every frame and labelling: the cases RapidCheck found (66 hexes one
+// way and 68 the other for 67; 76 and 84 for 79).
+TEST(Reparameterize, SizesDoNotDependOnTheLabellingOrFrame) {
+  for (const int valence : {5, 6}) {
+    const Hex_mesh m = generate::singular_column(valence, 2, 1);
+    for (std::uint64_t seed = 0; seed < 20; ++seed)
+      for (const std::size_t target : {67u, 79u, 130u, 301u}) {
+        Hex_mesh a = m, moved = m;
+        std::mt19937_64 rng(seed);
+        generate::random_rigid_transform(moved, rng);
+        generate::random_relabeling(moved, rng);
+        generate::random_hex_frames(moved, rng);
+        Reparam_report r1, r2;
+        const Reparam_result x = reparameterize_own(a, target, r1), y = reparameterize_own(moved, target, r2);
+        EXPECT_EQ(x.mesh.hexes.size(), y.mesh.hexes.size()) << "valence " << valence << ", seed " << seed << ", target " << target;
+        // The column's sectors are congruent: every block gets one size.
+        std::set<std::array<int, 3>> block_sizes;
+        for (const Block_lattice& l : x.blocks) {
+          std::array<int, 3> size = l.size;
+          std::sort(size.begin(), size.end());
+          block_sizes.insert(size);
+        }
+        EXPECT_EQ(block_sizes.size(), 1u) << "valence " << valence << ", target " << target;
+      }
+  }
 }
 
 RC_GTEST_PROP(Reparameterize, IsEquivariantUnderRigidMotionsAndRelabelings, ()) {

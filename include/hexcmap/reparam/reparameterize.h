@@ -37,9 +37,15 @@
 //    start; since rounding makes sum n_x n_y n_z drift from N (ceil, the
 //    paper's, overshoots on meshes of many thin sheets), w is then bisected
 //    to the value whose hex count is the closest to N (ties: the smaller
-//    w), and single groups then move by one hex edge, the move that brings
-//    the count closest to N first (ties: the least relative change from
-//    w delta_g), as long as a move brings it closer.
+//    w).  Groups whose delta_g agree to 1e-9 (relative) are given one
+//    delta_g, and then move together: a class of such groups moves by one
+//    hex edge each, the move that brings the count closest to N first
+//    (ties: the least relative change from w delta_g, then the move that
+//    adds), as long as a move brings it closer.  So the sizes depend on the
+//    geometry only, not on the labelling or frame (a sum in another order
+//    differs in its last bits), and a symmetric mesh gets symmetric sizes;
+//    the price is a coarser step where groups are congruent (a 10^3 grid
+//    asked for 1500 hexes gives 11^3 = 1331, not 11 x 11 x 12).
 // 5. Sampling.  The lattice (i/n_x, j/n_y, k/n_z) of each block is mapped
 //    back to space: nodes keep their points, B-edge points are placed by arc
 //    length, B-face and block points are located in the parameter-space
