@@ -44,7 +44,7 @@ target_link_libraries(test_properties PRIVATE hexcmap::hexcmap rapidcheck rapidc
 gtest_discover_tests(test_properties DISCOVERY_TIMEOUT 60)
 
 # The re-parameterization: mean value weights and block sampling (Eigen).
-add_executable(test_reparam reparam/test_mean_value.cpp reparam/test_reparameterize.cpp)
+add_executable(test_reparam reparam/test_mean_value.cpp reparam/test_reparameterize.cpp reparam/test_block_partition.cpp)
 target_link_libraries(test_reparam PRIVATE hexcmap::hexcmap Eigen3::Eigen rapidcheck rapidcheck_gtest
                       GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_reparam DISCOVERY_TIMEOUT 60)

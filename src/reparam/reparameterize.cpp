@@ -58,24 +58,6 @@ struct Face_sym {
     return transpose ? Param2{y, x} : Param2{x, y};
   }
 };
-
-struct B_face {
-  int P = 0, Q = 0;                    ///< quads along p and q
-  std::vector<std::uint32_t> verts;    ///< (P+1)(Q+1), p fastest
-  std::vector<Param2> st;
-  bool boundary = false;
-  /// Sides in increasing index order: 0 (i, 0), 1 (P, j), 2 (i, Q), 3 (0, j).
-  std::array<Edge_view, 4> sides{};
-  int np = 0, nq = 0;
-  std::vector<std::uint32_t> samples;  ///< (np+1)(nq+1), p fastest
-  std::uint32_t at(int i, int j) const { return verts[static_cast<std::size_t>(j) * (P + 1) + i]; }
-};
-
-struct Face_view {
-  int id = -1;
-  Face_sym sym;
-};
-
 /// Block face f: normal axis f / 2 at side f % 2; its view's axes (p, q)
 /// are the two other axes in increasing order.
 constexpr std::array<std::array<int, 2>, 3> face_axes = {{{1, 2}, {0, 2}, {0, 1}}};
@@ -86,16 +68,6 @@ std::array<int, 3> lattice_coords(int normal, int side_value, int p_axis, int p,
   c[p_axis] = p;
   c[q_axis] = q;
   return c;
-}
-
-/// Block edge e = 4 axis + s1 + 2 s2: along `axis`, the other two axes
-/// (increasing order) at 0 or their maximum by s1, s2.
-std::array<int, 2> edge_other_axes(int axis) { return face_axes[axis]; }
-
-std::array<std::uint32_t, 4> quad_key(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-  std::array<std::uint32_t, 4> k{a, b, c, d};
-  std::sort(k.begin(), k.end());
-  return k;
 }
 
 /// Uniform buckets over the unit square or cube, each listing the cells
@@ -216,65 +188,128 @@ std::vector<double> ring_weights(const Point3& center, const std::vector<Point3>
   }
 }
 
-/// The link of an interior lattice vertex: its 26 neighbours (offset index
-/// (di+1) + 3 (dj+1) + 9 (dk+1), 13 left out) and the 24 quads of the
-/// 2 x 2 x 2 cube's boundary, each as 4 neighbours, outward.
-struct Link {
-  std::vector<std::array<int, 3>> offsets;     ///< 26
-  std::vector<std::array<int, 4>> quads;       ///< indices into offsets
-  Link() {
-    std::map<std::array<int, 3>, int> index;
-    for (int k = -1; k <= 1; ++k)
-      for (int j = -1; j <= 1; ++j)
-        for (int i = -1; i <= 1; ++i)
-          if (i || j || k) index[{i, j, k}] = static_cast<int>(offsets.size()), offsets.push_back({i, j, k});
-    for (int a = 0; a < 3; ++a)
-      for (const int s : {-1, 1}) {
-        const int b = (a + 1) % 3, c = (a + 2) % 3;
-        for (int qb = -1; qb <= 0; ++qb)
-          for (int qc = -1; qc <= 0; ++qc) {
-            std::array<int, 4> q{};
-            const int corner[4][2] = {{qb, qc}, {qb + 1, qc}, {qb + 1, qc + 1}, {qb, qc + 1}};
-            for (int m = 0; m < 4; ++m) {
-              std::array<int, 3> o{};
-              o[a] = s, o[b] = corner[m][0], o[c] = corner[m][1];
-              q[s > 0 ? m : 3 - m] = index.at(o);
-            }
-            quads.push_back(q);
-          }
-      }
-  }
+constexpr std::uint32_t none = ~0u;
+
+/// A B-face: a disc of quads in the frame (s, t) of the first block that
+/// holds it.
+struct B_face {
+  std::vector<std::uint32_t> verts;                 ///< by face vertex: its mesh vertex
+  std::vector<std::array<std::uint32_t, 4>> quads;  ///< face vertices, counter-clockwise in (s, t)
+  std::vector<char> fixed;                          ///< by face vertex: on the face's boundary loop
+  std::vector<Param2> st;
+  bool boundary = false;
+  /// Sides 0 (s, 0), 1 (1, t), 2 (s, 1), 3 (0, t), each toward increasing s or t.
+  std::array<Edge_view, 4> sides{};
+  std::array<std::vector<std::uint32_t>, 4> side_verts;  ///< face vertices along each side, in its direction
+  std::array<std::uint32_t, 4> corner{};                 ///< face vertex at (s, t) = (x, y), index x + 2 y
+  int np = 0, nq = 0;
+  std::vector<std::uint32_t> samples;  ///< (np+1)(nq+1), p fastest
 };
-const Link& link() {
-  static const Link l;
-  return l;
+
+/// A block's view of a B-face: which one, the symmetry from the view's
+/// (p, q) to the face's (s, t), and the face vertex of each block vertex on it.
+struct Face_view {
+  int id = -1;
+  Face_sym sym;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices;  ///< (block vertex, face vertex)
+};
+
+/// A block of the partition in its cube frame.  Block vertices are the
+/// mesh vertices of its hexes, those on a cut once per side.
+struct Block {
+  std::vector<std::uint32_t> hexes;                   ///< mesh hexes, increasing
+  std::vector<std::array<std::uint32_t, 8>> corners;  ///< by hex of the block: block vertex at lattice corner dx + 2 dy + 4 dz
+  std::vector<std::uint32_t> vertex;                  ///< by block vertex: its mesh vertex
+  std::vector<char> boundary;                         ///< by block vertex: on a face of the block
+  std::array<std::uint32_t, 8> cube_corner{};         ///< block vertex at cube corner dx + 2 dy + 4 dz
+  std::array<std::vector<std::uint32_t>, 12> edge_chain;               ///< block vertices along cube edge e, toward +axis
+  std::array<std::vector<std::array<std::uint32_t, 4>>, 6> face_quads;  ///< by cube face: block vertices, outward
+  std::array<std::vector<std::uint32_t>, 6> face_quad_ids;              ///< the same quads as hex * 6 + side
+  std::uint32_t vtk(std::size_t hex, int position) const { return corners[hex][lattice_corner[position]]; }
+};
+
+/// Cube face f = 2 axis + side: its corners (dx + 2 dy + 4 dz) in outward cyclic order.
+const std::array<std::array<int, 4>, 6>& cube_face_cycles() {
+  static const std::array<std::array<int, 4>, 6> cycles = [] {
+    constexpr std::array<int, 6> outward_index = {4, 5, 2, 3, 0, 1};  // x0 left, x1 right, y0 front, y1 back, z0 bottom, z1 top
+    std::array<std::array<int, 4>, 6> c{};
+    for (int f = 0; f < 6; ++f)
+      for (int m = 0; m < 4; ++m) c[f][m] = lattice_corner[hex_faces_outward[outward_index[f]][m]];
+    return c;
+  }();
+  return cycles;
 }
 
-/// Weights of an interior lattice vertex over its 26 neighbours.
-std::vector<double> link_weights(const Point3& center, const std::array<Point3, 26>& nb) {
-  const Link& lk = link();
-  std::vector<Point3> points(nb.begin(), nb.end());
+/// Cube edge along `axis` whose other two coordinates are at[...] (0 or 1).
+int cube_edge(int axis, const std::array<int, 3>& at) {
+  const auto& o = face_axes[axis];
+  return 4 * axis + at[o[0]] + 2 * at[o[1]];
+}
+
+/// Mean value weights (Ju et al.) of an interior vertex over the link of
+/// its hexes: `points` its link vertices, `quads` the link's quads (indices
+/// into points, outward), each cut into 4 triangles at its centroid whose
+/// weight goes to the quad's corners; uniform when they cannot be computed.
+std::vector<double> link_weights(const Point3& center, const std::vector<Point3>& link_points,
+                                 const std::vector<std::array<std::uint32_t, 4>>& quads) {
+  const std::size_t n = link_points.size();
+  std::vector<Point3> points = link_points;
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  for (const auto& q : lk.quads) {
+  for (const auto& q : quads) {
     Point3 c{0, 0, 0};
-    for (const int v : q)
-      for (int d = 0; d < 3; ++d) c[d] += nb[v][d] / 4;
+    for (const std::uint32_t v : q)
+      for (int d = 0; d < 3; ++d) c[d] += points[v][d] / 4;
     const auto ci = static_cast<std::uint32_t>(points.size());
     points.push_back(c);
-    for (int m = 0; m < 4; ++m)
-      triangles.push_back({ci, static_cast<std::uint32_t>(q[m]), static_cast<std::uint32_t>(q[(m + 1) % 4])});
+    for (int m = 0; m < 4; ++m) triangles.push_back({ci, q[m], q[(m + 1) % 4]});
   }
-  std::vector<double> w(26, 0.0);
+  std::vector<double> w(n, 0.0);
   try {
     const std::vector<double> all = mean_value_weights_3d(center, points, triangles);
-    for (int v = 0; v < 26; ++v) w[v] = all[v];
-    for (std::size_t q = 0; q < lk.quads.size(); ++q)
-      for (const int v : lk.quads[q]) w[v] += all[26 + q] / 4;
+    for (std::size_t v = 0; v < n; ++v) w[v] = all[v];
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      for (const std::uint32_t v : quads[q]) w[v] += all[n + q] / 4;
   } catch (const std::domain_error&) {
-    std::fill(w.begin(), w.end(), 1.0 / 26);
+    std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(n));
   }
   return w;
 }
+
+/// Union-find over 0..n-1.
+struct Union_find {
+  std::vector<std::uint32_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+/// The free vertices (fixed[v] == 0) numbered 0..n-1 in order; -1 for the fixed ones.
+std::vector<int> number_unknowns(const std::vector<char>& fixed, int& n) {
+  std::vector<int> unknown(fixed.size(), -1);
+  n = 0;
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+    if (!fixed[v]) unknown[v] = n++;
+  return unknown;
+}
+
+/// Where each of the values 0..n-1 stands in `items` (W values each): the
+/// positions item * W + slot of value v are at[start[v] .. start[v + 1]).
+template <std::size_t W>
+struct Incidences {
+  std::vector<std::uint32_t> start, at;
+  Incidences(std::size_t n, const std::vector<std::array<std::uint32_t, W>>& items) : start(n + 1, 0) {
+    for (const auto& item : items)
+      for (const std::uint32_t v : item) ++start[v + 1];
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+    at.resize(start[n]);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < items.size(); ++i)
+      for (std::size_t m = 0; m < W; ++m) at[fill[items[i][m]]++] = static_cast<std::uint32_t>(i * W + m);
+  }
+};
 
 /// Solves x_r - sum_c W_rc x_c = b_r (unknowns r, c), columns of x at once.
 Eigen::MatrixXd solve_system(const Sparse& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess) {
@@ -367,13 +402,15 @@ double area(const Param2& a, const Param2& b, const Param2& c) {
 
 class Reparameterization {
  public:
-  Reparameterization(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks, const Reparam_options& o,
-                     Reparam_report& r)
-      : mesh_(mesh), blocks_(blocks), options_(o), report_(r) {}
+  /// `frames`: when given, each block's cube frame is its lattice's.
+  Reparameterization(const Hex_mesh& mesh, const Block_partition& partition, const std::vector<Block_lattice>* frames,
+                     const Reparam_options& o, Reparam_report& r)
+      : mesh_(mesh), partition_(partition), block_of_(partition.block_of_hex), frames_(frames), options_(o), report_(r) {}
 
   Reparam_result run() {
     const auto t0 = Clock::now();
-    check_lattices();
+    analyze_mesh();
+    for (std::size_t b = 0; b < blocks_.size(); ++b) frame_block(b);
     find_edges();
     find_faces();
     for (B_face& f : faces_) parameterize_face(f);
@@ -392,35 +429,282 @@ class Reparameterization {
     throw Block_structure_error("block structure: block " + std::to_string(block) + ": " + what);
   }
 
-  void check_lattices() const {
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-      const Block_lattice& l = blocks_[b];
-      for (const int s : l.size)
-        if (s < 1) fail(b, "a size below 1");
-      if (l.vertices.size() != static_cast<std::size_t>(l.size[0] + 1) * (l.size[1] + 1) * (l.size[2] + 1))
-        fail(b, "holds " + std::to_string(l.vertices.size()) + " vertex ids, not (a+1)(b+1)(c+1)");
-      for (const std::uint32_t v : l.vertices)
-        if (v >= mesh_.points.size()) fail(b, "vertex id " + std::to_string(v) + " is not a vertex of the mesh");
+  bool is_face_quad(std::uint32_t q) const {
+    const std::uint32_t o = partner_[q];
+    return o == none || block_of_[o / 6] != block_of_[q / 6] || cut_[q];
+  }
+
+  /// The blocks' hexes, the face quads, the B-edge mesh edges and the nodes.
+  void analyze_mesh() {
+    const std::size_t hexes = mesh_.hexes.size();
+    if (block_of_.size() != hexes)
+      throw Block_structure_error("block structure: " + std::to_string(block_of_.size()) + " block ids for " +
+                                  std::to_string(hexes) + " hexes");
+    std::uint32_t count = 0;
+    for (const std::uint32_t b : block_of_) {
+      if (b >= hexes) throw Block_structure_error("block structure: block id " + std::to_string(b) + " with " + std::to_string(hexes) + " hexes");
+      count = std::max(count, b + 1);
+    }
+    blocks_.resize(count);
+    position_.resize(hexes);
+    for (std::uint32_t h = 0; h < hexes; ++h) {
+      Block& k = blocks_[block_of_[h]];
+      position_[h] = static_cast<std::uint32_t>(k.hexes.size());
+      k.hexes.push_back(h);
+    }
+    for (std::size_t b = 0; b < blocks_.size(); ++b)
+      if (blocks_[b].hexes.empty()) fail(b, "no hexes");
+    partner_ = quad_partners(mesh_);
+    cut_.assign(hexes * 6, 0);
+    for (const std::uint32_t q : partition_.cut_quads) {
+      if (q >= hexes * 6) throw Block_structure_error("block structure: cut quad " + std::to_string(q) + " is no quad of the mesh");
+      const std::uint32_t o = partner_[q];
+      if (o == none || block_of_[o / 6] != block_of_[q / 6])
+        fail(block_of_[q / 6], "cut quad " + std::to_string(q) + " does not lie between two of its hexes");
+      cut_[q] = cut_[o] = 1;
+    }
+    struct Edge_info {
+      std::uint32_t hexes = 0, face_quads = 0, hex = 0;
+      bool boundary = false;
+    };
+    std::unordered_map<std::uint64_t, Edge_info> info;
+    info.reserve(hexes * 4);
+    for (std::uint32_t h = 0; h < hexes; ++h)
+      for (const auto& e : hex_edges) {
+        Edge_info& i = info[edge_key(mesh_.hexes[h][e[0]], mesh_.hexes[h][e[1]])];
+        ++i.hexes, i.hex = h;
+      }
+    for (std::uint32_t q = 0; q < hexes * 6; ++q) {
+      if (!is_face_quad(q) || (partner_[q] != none && partner_[q] < q)) continue;  // each face quad once
+      const auto& h = mesh_.hexes[q / 6];
+      const auto& side = hex_faces_outward[q % 6];
+      for (int m = 0; m < 4; ++m) {
+        Edge_info& i = info[edge_key(h[side[m]], h[side[(m + 1) % 4]])];
+        ++i.face_quads;
+        i.boundary = i.boundary || partner_[q] == none;
+      }
+    }
+    std::vector<std::uint32_t> b_edges_at(mesh_.points.size(), 0);
+    b_edge_.reserve(info.size() / 4);
+    for (const auto& [key, i] : info) {
+      const bool irregular = i.boundary ? i.hexes != 2 : i.hexes != 4;
+      if (!irregular && i.face_quads < 3) continue;
+      if (i.face_quads == 0) fail(block_of_[i.hex], "a B-edge inside it (mesh edge " + std::to_string(key >> 32) + "-" +
+                                                       std::to_string(key & 0xffffffffu) + ")");
+      b_edge_.insert(key);
+      ++b_edges_at[key >> 32], ++b_edges_at[key & 0xffffffffu];
+    }
+    node_.assign(mesh_.points.size(), 0);
+    for (std::size_t v = 0; v < mesh_.points.size(); ++v) {
+      if (b_edges_at[v] == 1) {
+        std::size_t block = 0;
+        for (std::uint32_t h = 0; h < hexes; ++h)
+          if (std::find(mesh_.hexes[h].begin(), mesh_.hexes[h].end(), v) != mesh_.hexes[h].end()) block = block_of_[h], h = static_cast<std::uint32_t>(hexes);
+        fail(block, "a B-edge ends at vertex " + std::to_string(v) + ", which is no node");
+      }
+      node_[v] = b_edges_at[v] >= 3;
     }
   }
 
-  std::vector<std::uint32_t> edge_of_block(const Block_lattice& l, int e) const {
-    const int axis = e / 4, s1 = e % 2, s2 = e / 2 % 2;
-    const auto other = edge_other_axes(axis);
-    std::vector<std::uint32_t> seq;
-    for (int x = 0; x <= l.size[axis]; ++x) {
-      std::array<int, 3> c{};
-      c[axis] = x, c[other[0]] = s1 * l.size[other[0]], c[other[1]] = s2 * l.size[other[1]];
-      seq.push_back(l.at(c[0], c[1], c[2]));
+  bool on_b_edge(std::uint32_t a, std::uint32_t b) const { return b_edge_.count(edge_key(a, b)) != 0; }
+
+  /// Block b's vertices, its faces (the patches of its boundary between
+  /// B-edges), and its cube frame; throws when it is no topological cube.
+  void frame_block(std::size_t b) {
+    Block& k = blocks_[b];
+    const std::size_t n = k.hexes.size();
+    // Block vertices: corners of its hexes glued across the quads inside it.
+    Union_find glue(n * 8);
+    for (std::size_t p = 0; p < n; ++p) {
+      const std::uint32_t h = k.hexes[p];
+      for (std::uint32_t s = 0; s < 6; ++s) {
+        const std::uint32_t q = h * 6 + s, o = partner_[q];
+        if (is_face_quad(q) || o < q) continue;
+        const Hex_vertices& other = mesh_.hexes[o / 6];
+        for (const int c : hex_faces_outward[s]) {
+          const int c2 = static_cast<int>(std::find(other.begin(), other.end(), mesh_.hexes[h][c]) - other.begin());
+          glue.unite(static_cast<std::uint32_t>(p * 8 + c), position_[o / 6] * 8 + static_cast<std::uint32_t>(c2));
+        }
+      }
     }
-    return seq;
+    std::vector<std::uint32_t> id(n * 8, none);
+    k.corners.resize(n);
+    for (std::size_t p = 0; p < n; ++p)
+      for (int c = 0; c < 8; ++c) {
+        std::uint32_t& v = id[glue.find(static_cast<std::uint32_t>(p * 8 + c))];
+        if (v == none) v = static_cast<std::uint32_t>(k.vertex.size()), k.vertex.push_back(mesh_.hexes[k.hexes[p]][c]);
+        k.corners[p][lattice_corner[c]] = v;
+      }
+    const std::size_t nv = k.vertex.size();
+    k.boundary.assign(nv, 0);
+    // The boundary quads, outward, and their edges: each in two of them.
+    std::vector<std::array<std::uint32_t, 4>> quad;
+    std::vector<std::uint32_t> quad_id;
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::uint32_t s = 0; s < 6; ++s) {
+        const std::uint32_t q = k.hexes[p] * 6 + s;
+        if (!is_face_quad(q)) continue;
+        std::array<std::uint32_t, 4> v{};
+        for (int m = 0; m < 4; ++m) k.boundary[v[m] = k.vtk(p, hex_faces_outward[s][m])] = 1;
+        quad.push_back(v), quad_id.push_back(q);
+      }
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sides;  // (block edge, quad * 4 + m)
+    sides.reserve(quad.size() * 4);
+    for (std::uint32_t i = 0; i < quad.size(); ++i)
+      for (std::uint32_t m = 0; m < 4; ++m) sides.push_back({edge_key(quad[i][m], quad[i][(m + 1) % 4]), i * 4 + m});
+    std::sort(sides.begin(), sides.end());
+    std::vector<std::uint32_t> across(quad.size() * 4, none);
+    std::vector<char> on_b(quad.size() * 4, 0);
+    Union_find patch_of(quad.size());
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      if (i + 1 >= sides.size() || sides[i + 1].first != sides[i].first || (i + 2 < sides.size() && sides[i + 2].first == sides[i].first))
+        fail(b, "its boundary is not a closed surface");
+      const std::uint32_t x = sides[i].second, y = sides[i + 1].second;
+      across[x] = y, across[y] = x;
+      const auto [hi, lo] = std::pair{static_cast<std::uint32_t>(sides[i].first >> 32), static_cast<std::uint32_t>(sides[i].first)};
+      if (on_b_edge(k.vertex[hi], k.vertex[lo]))
+        on_b[x] = on_b[y] = 1;
+      else
+        patch_of.unite(x / 4, y / 4);
+      ++i;
+    }
+    // The patches, in order of their first quad.
+    std::vector<std::uint32_t> patch(quad.size(), none), root_patch(quad.size(), none);
+    std::vector<std::vector<std::uint32_t>> patch_quads;
+    for (std::uint32_t i = 0; i < quad.size(); ++i) {
+      std::uint32_t& r = root_patch[patch_of.find(i)];
+      if (r == none) r = static_cast<std::uint32_t>(patch_quads.size()), patch_quads.emplace_back();
+      patch[i] = r;
+      patch_quads[r].push_back(i);
+    }
+    if (patch_quads.size() != 6) fail(b, std::to_string(patch_quads.size()) + " faces");
+    // Each patch a disc: Euler characteristic 1, one boundary loop, 4 nodes on it.
+    std::array<std::vector<std::uint32_t>, 6> loop;        // block vertices around the patch, outward order
+    std::array<std::vector<std::size_t>, 6> corner_pos;    // positions of its corners in loop
+    std::vector<std::uint32_t> next(nv, none), seen(nv, none);
+    for (std::uint32_t f = 0; f < 6; ++f) {
+      std::size_t vertices = 0, edges = 0, boundary = 0;
+      std::uint32_t start = none;
+      for (const std::uint32_t i : patch_quads[f])
+        for (std::uint32_t m = 0; m < 4; ++m) {
+          const std::uint32_t v = quad[i][m];
+          if (seen[v] != f) seen[v] = f, ++vertices;
+          const std::uint32_t s = i * 4 + m;
+          if (!on_b[s]) {
+            edges += 1;  // counted from both sides: halved below
+            continue;
+          }
+          if (patch[across[s] / 4] == f) fail(b, "face " + std::to_string(f) + " is crossed by a B-edge");
+          ++boundary;
+          if (next[v] != none) fail(b, "face " + std::to_string(f) + " is not a disc");
+          next[v] = quad[i][(m + 1) % 4];
+          start = v;
+        }
+      const auto euler = static_cast<long long>(vertices) - static_cast<long long>(edges / 2 + boundary) +
+                         static_cast<long long>(patch_quads[f].size());
+      if (euler != 1) fail(b, "face " + std::to_string(f) + " is not a disc");
+      for (std::uint32_t v = start; v != none && loop[f].size() <= boundary; v = next[v]) {
+        loop[f].push_back(v);
+        if (next[v] == start) break;
+      }
+      if (loop[f].size() != boundary) fail(b, "face " + std::to_string(f) + " has more than one boundary loop");
+      for (std::size_t i = 0; i < loop[f].size(); ++i)
+        if (node_[k.vertex[loop[f][i]]]) corner_pos[f].push_back(i);
+      for (const std::uint32_t v : loop[f]) next[v] = none;
+      if (corner_pos[f].size() != 4) fail(b, "face " + std::to_string(f) + " has " + std::to_string(corner_pos[f].size()) + " corners");
+    }
+    // The cube: 8 corners, each in 3 faces.
+    std::map<std::uint32_t, int> faces_at;
+    for (int f = 0; f < 6; ++f)
+      for (const std::size_t i : corner_pos[f]) ++faces_at[loop[f][i]];
+    if (faces_at.size() != 8) fail(b, std::to_string(faces_at.size()) + " corners");
+    for (const auto& [v, count] : faces_at)
+      if (count != 3) fail(b, "corner at vertex " + std::to_string(k.vertex[v]) + " in " + std::to_string(count) + " faces");
+    // corner(f, j): the j-th corner of patch f along its loop.
+    const auto corner = [&](int f, std::size_t j) { return loop[f][corner_pos[f][j % 4]]; };
+    const auto corner_index = [&](int f, std::uint32_t v) {
+      for (std::size_t j = 0; j < 4; ++j)
+        if (corner(f, j) == v) return static_cast<int>(j);
+      return -1;
+    };
+    // Frame: corner 0 and the neighbour toward +x, the pair smallest by
+    // (mesh vertex of the corner, its block vertex, mesh vertex of the first
+    // step toward the neighbour, its block vertex); a lattice's own frame
+    // first when one is given.
+    std::uint32_t c0 = none, x = none;
+    std::array<std::uint32_t, 5> best{};
+    best.fill(none);
+    const Block_lattice* own = frames_ ? &(*frames_)[b] : nullptr;
+    for (const auto& [v, count] : faces_at)
+      for (int f = 0; f < 6; ++f) {
+        const int j = corner_index(f, v);
+        if (j < 0) continue;
+        const std::size_t at = corner_pos[f][j], len = loop[f].size();
+        for (const int toward : {1, 3}) {
+          const std::uint32_t step = loop[f][(at + (toward == 1 ? 1 : len - 1)) % len], to = corner(f, j + toward);
+          const bool lattice = own && k.vertex[v] == own->at(0, 0, 0) && k.vertex[step] == own->at(1, 0, 0) &&
+                               k.vertex[to] == own->at(own->size[0], 0, 0);
+          const std::array<std::uint32_t, 5> key{lattice ? 0u : 1u, k.vertex[v], v, k.vertex[step], step};
+          if (key < best) best = key, c0 = v, x = to;
+        }
+      }
+    // Label the corners face by face: z0 (where +x follows corner 0 backwards),
+    // y0 (where it follows forwards), x0, then the opposite faces.
+    std::array<std::uint32_t, 8> label;
+    label.fill(none);
+    label[0] = c0, label[1] = x;
+    const auto& cycles = cube_face_cycles();
+    std::array<int, 6> face_patch{};
+    face_patch.fill(-1);
+    std::array<bool, 6> used{};
+    for (const int cf : {4, 2, 0, 1, 3, 5}) {
+      for (int f = 0; f < 6 && face_patch[cf] < 0; ++f) {
+        if (used[f]) continue;
+        for (int r = 0; r < 4 && face_patch[cf] < 0; ++r) {
+          int known = 0;
+          bool fits = true;
+          for (int m = 0; m < 4 && fits; ++m) {
+            const std::uint32_t l = label[cycles[cf][m]], v = corner(f, r + m);
+            if (l != none) fits = l == v, ++known;
+          }
+          if (fits && known >= 2) {
+            face_patch[cf] = f, used[f] = true;
+            for (int m = 0; m < 4; ++m) label[cycles[cf][m]] = corner(f, r + m);
+          }
+        }
+      }
+      if (face_patch[cf] < 0) fail(b, "its faces are not glued as a cube's");
+    }
+    std::array<std::uint32_t, 8> sorted_labels = label;
+    std::sort(sorted_labels.begin(), sorted_labels.end());
+    if (std::adjacent_find(sorted_labels.begin(), sorted_labels.end()) != sorted_labels.end())
+      fail(b, "its faces are not glued as a cube's");
+    k.cube_corner = label;
+    for (int cf = 0; cf < 6; ++cf)
+      for (const std::uint32_t i : patch_quads[face_patch[cf]])
+        k.face_quads[cf].push_back(quad[i]), k.face_quad_ids[cf].push_back(quad_id[i]);
+    // Cube edges as chains of block vertices, from the loop of a face that holds each.
+    for (int e = 0; e < 12; ++e) {
+      const int axis = e / 4;
+      const auto& o = face_axes[axis];
+      const int a = (e % 2) << o[0] | (e / 2 % 2) << o[1], bc = a | 1 << axis;
+      const int f = face_patch[2 * o[0] + e % 2];
+      const int ja = corner_index(f, label[a]), jb = corner_index(f, label[bc]);
+      const bool forward = corner(f, ja + 1) == label[bc];
+      std::size_t i = corner_pos[f][forward ? ja : jb];
+      const std::size_t end = corner_pos[f][forward ? jb : ja], len = loop[f].size();
+      std::vector<std::uint32_t>& chain = k.edge_chain[e];
+      for (chain.push_back(loop[f][i]); i != end;) chain.push_back(loop[f][i = (i + 1) % len]);
+      if (!forward) std::reverse(chain.begin(), chain.end());
+    }
   }
 
   void find_edges() {
     block_edges_.assign(blocks_.size(), {});
     for (std::size_t b = 0; b < blocks_.size(); ++b)
       for (int e = 0; e < 12; ++e) {
-        const std::vector<std::uint32_t> seq = edge_of_block(blocks_[b], e);
+        std::vector<std::uint32_t> seq;
+        for (const std::uint32_t v : blocks_[b].edge_chain[e]) seq.push_back(blocks_[b].vertex[v]);
         const auto found = segment_.find(edge_key(seq[0], seq[1]));
         if (found == segment_.end()) {
           const int id = static_cast<int>(edges_.size());
@@ -461,83 +745,113 @@ class Reparameterization {
     return v.reversed ? 1 - e.t[e.t.size() - 1 - i] : e.t[i];
   }
 
-  std::vector<std::uint32_t> face_of_block(const Block_lattice& l, int f, int& P, int& Q) const {
-    const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
-    P = l.size[pa], Q = l.size[qa];
-    std::vector<std::uint32_t> g;
-    for (int j = 0; j <= Q; ++j)
-      for (int i = 0; i <= P; ++i) {
-        const auto c = lattice_coords(n, side * l.size[n], pa, i, qa, j);
-        g.push_back(l.at(c[0], c[1], c[2]));
-      }
-    return g;
-  }
-
+  /// The B-faces: a block's face whose quads no earlier face holds from
+  /// their other side defines one (in that block's frame); the other
+  /// holder reads it through the symmetry its corners give.
   void find_faces() {
-    std::map<std::array<std::uint32_t, 4>, int> by_quad;
+    const std::size_t quads = mesh_.hexes.size() * 6;
+    face_of_quad_.assign(quads, none);
+    quad_in_face_.assign(quads, none);
     block_faces_.assign(blocks_.size(), {});
-    for (std::size_t b = 0; b < blocks_.size(); ++b)
+    std::vector<std::uint32_t> slot;
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const Block& k = blocks_[b];
+      slot.assign(k.vertex.size(), none);
       for (int f = 0; f < 6; ++f) {
-        int P = 0, Q = 0;
-        std::vector<std::uint32_t> g = face_of_block(blocks_[b], f, P, Q);
-        const auto at = [&](int i, int j) { return g[static_cast<std::size_t>(j) * (P + 1) + i]; };
-        std::array<std::uint32_t, 4> key{~0u, ~0u, ~0u, ~0u};
-        for (int j = 0; j < Q; ++j)
-          for (int i = 0; i < P; ++i) key = std::min(key, quad_key(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)));
-        const auto found = by_quad.find(key);
-        if (found == by_quad.end()) {
-          const int id = static_cast<int>(faces_.size());
-          by_quad.emplace(key, id);
-          B_face face;
-          face.P = P, face.Q = Q, face.verts = std::move(g);
-          const auto side = [&](int s) {
-            std::vector<std::uint32_t> seq;
-            const int len = s % 2 ? Q : P;
-            for (int x = 0; x <= len; ++x)
-              seq.push_back(s == 0 ? face.at(x, 0) : s == 1 ? face.at(P, x) : s == 2 ? face.at(x, Q) : face.at(0, x));
-            return seq;
-          };
-          for (int s = 0; s < 4; ++s) face.sides[s] = view_of(side(s), b);
-          faces_.push_back(std::move(face));
-          block_faces_[b][f] = {id, {}};
-        } else {
-          block_faces_[b][f] = {found->second, symmetry(faces_[found->second], g, P, Q, b)};
+        const std::vector<std::uint32_t>& ids = k.face_quad_ids[f];
+        const std::vector<std::array<std::uint32_t, 4>>& lq = k.face_quads[f];
+        Face_view& view = block_faces_[b][f];
+        const std::uint32_t first = partner_[ids[0]];
+        if (first == none || face_of_quad_[first] == none) {
+          view.id = static_cast<int>(faces_.size());
+          faces_.push_back(define_face(b, f, slot, view));
+          continue;
         }
+        view.id = static_cast<int>(face_of_quad_[first]);
+        const B_face& face = faces_[view.id];
+        if (lq.size() != face.quads.size()) fail(b, "a face that meets another block's face in part only");
+        for (std::size_t i = 0; i < lq.size(); ++i) {
+          const std::uint32_t o = partner_[ids[i]];
+          if (o == none || face_of_quad_[o] != static_cast<std::uint32_t>(view.id))
+            fail(b, "a face that meets another block's face in part only");
+          const auto& fq = face.quads[quad_in_face_[o]];
+          for (const std::uint32_t v : lq[i]) {
+            std::uint32_t w = none;
+            for (const std::uint32_t c : fq)
+              if (face.verts[c] == k.vertex[v]) w = c;
+            if (w == none || (slot[v] != none && slot[v] != w)) fail(b, "a face that meets another block's face in part only");
+            if (slot[v] == none) slot[v] = w, view.vertices.push_back({v, w});
+          }
+        }
+        const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
+        bool found = false;
+        for (int s = 0; s < 8 && !found; ++s) {
+          const Face_sym sym{(s & 1) != 0, (s & 2) != 0, (s & 4) != 0};
+          bool same = true;
+          for (int c = 0; c < 4 && same; ++c) {
+            const int i = c & 1, j = c >> 1;
+            const auto [x, y] = sym.apply(i, j, 1, 1);
+            same = slot[k.cube_corner[side << n | i << pa | j << qa]] == face.corner[x + 2 * y];
+          }
+          if (same) view.sym = sym, found = true;
+        }
+        if (!found) fail(b, "a face that meets another block's face in part only");
+        for (const auto& [v, w] : view.vertices) slot[v] = none;
       }
+    }
     report_.b_faces = faces_.size();
   }
 
-  Face_sym symmetry(const B_face& face, const std::vector<std::uint32_t>& g, int P, int Q, std::size_t block) const {
-    for (int s = 0; s < 8; ++s) {
-      const Face_sym sym{(s & 1) != 0, (s & 2) != 0, (s & 4) != 0};
-      if ((sym.transpose ? std::pair{Q, P} : std::pair{P, Q}) != std::pair{face.P, face.Q}) continue;
-      bool same = true;
-      for (int j = 0; j <= Q && same; ++j)
-        for (int i = 0; i <= P && same; ++i) {
-          const auto [x, y] = sym.apply(i, j, face.P, face.Q);
-          same = g[static_cast<std::size_t>(j) * (P + 1) + i] == face.at(x, y);
-        }
-      if (same) return sym;
+  /// The B-face of block b's face f, in the block's frame (its view's identity).
+  B_face define_face(std::size_t b, int f, std::vector<std::uint32_t>& slot, Face_view& view) {
+    const Block& k = blocks_[b];
+    B_face face;
+    const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
+    // The outward quads are counter-clockwise in (p, q) where p x q points outward.
+    const bool counter_clockwise = (side == 1) != (n == 1);
+    const auto face_vertex = [&](std::uint32_t v) {
+      if (slot[v] == none) {
+        slot[v] = static_cast<std::uint32_t>(face.verts.size());
+        face.verts.push_back(k.vertex[v]);
+        view.vertices.push_back({v, slot[v]});
+      }
+      return slot[v];
+    };
+    const auto id = static_cast<std::uint32_t>(faces_.size());
+    for (std::size_t i = 0; i < k.face_quads[f].size(); ++i) {
+      const auto& q = k.face_quads[f][i];
+      std::array<std::uint32_t, 4> fq{};
+      for (int m = 0; m < 4; ++m) fq[m] = face_vertex(q[counter_clockwise ? m : (4 - m) % 4]);
+      face.quads.push_back(fq);
+      face_of_quad_[k.face_quad_ids[f][i]] = id;
+      quad_in_face_[k.face_quad_ids[f][i]] = static_cast<std::uint32_t>(i);
     }
-    fail(block, "a face that meets another block's face in part only");
+    face.fixed.assign(face.verts.size(), 0);
+    for (int s = 0; s < 4; ++s) {
+      std::array<int, 3> at{};
+      at[n] = side;
+      const int axis = s % 2 ? qa : pa;
+      at[s % 2 ? pa : qa] = s == 1 || s == 2;
+      const int e = cube_edge(axis, at);
+      face.sides[s] = block_edges_[b][e];
+      for (const std::uint32_t v : k.edge_chain[e]) face.side_verts[s].push_back(face_vertex(v)), face.fixed[slot[v]] = 1;
+    }
+    for (int c = 0; c < 4; ++c) face.corner[c] = slot[k.cube_corner[side << n | (c & 1) << pa | (c >> 1) << qa]];
+    for (const auto& [v, w] : view.vertices) slot[v] = none;
+    return face;
   }
 
   void parameterize_face(B_face& f) {
-    const int P = f.P, Q = f.Q;
     f.st.assign(f.verts.size(), {0, 0});
-    const auto idx = [&](int i, int j) { return static_cast<std::size_t>(j) * (P + 1) + i; };
-    for (int i = 0; i <= P; ++i) {
-      f.st[idx(i, 0)] = {edge_param(f.sides[0], i), 0};
-      f.st[idx(i, Q)] = {edge_param(f.sides[2], i), 1};
-    }
-    for (int j = 0; j <= Q; ++j) {
-      f.st[idx(P, j)] = {1, edge_param(f.sides[1], j)};
-      f.st[idx(0, j)] = {0, edge_param(f.sides[3], j)};
-    }
+    for (int s = 0; s < 4; ++s)
+      for (std::size_t i = 0; i < f.side_verts[s].size(); ++i) {
+        const double t = edge_param(f.sides[s], static_cast<int>(i));
+        f.st[f.side_verts[s][i]] = s == 0 ? Param2{t, 0} : s == 1 ? Param2{1, t} : s == 2 ? Param2{t, 1} : Param2{0, t};
+      }
     f.boundary = true;
     if (options_.features)
       for (const std::uint32_t v : f.verts) f.boundary = f.boundary && options_.features->role[v] != Vertex_role::interior;
-    if (P < 2 || Q < 2) return;
+    if (std::find(f.fixed.begin(), f.fixed.end(), 0) == f.fixed.end()) return;
     const std::size_t folded = solve_face(f, true);
     report_.folded_triangles_mean_value += folded;
     if (folded == 0) return;
@@ -545,45 +859,60 @@ class Reparameterization {
     report_.folded_triangles += solve_face(f, false);
   }
 
-  /// Solves the face's interior (mean value or uniform 4-neighbour weights);
-  /// returns its folded triangles.
+  /// Solves the face's interior: each vertex the mean value combination of
+  /// its ordered 1-ring (for k quads around it, the 2k-gon of its edge
+  /// neighbours and the opposite corners), or the uniform one of its edge
+  /// neighbours; returns its folded triangles.
   std::size_t solve_face(B_face& f, bool mean_value) {
-    const int P = f.P, Q = f.Q;
-    const auto idx = [&](int i, int j) { return static_cast<std::size_t>(j) * (P + 1) + i; };
-    const auto unknown = [&](int i, int j) { return (j - 1) * (P - 1) + (i - 1); };
-    const int n = (P - 1) * (Q - 1);
-    static constexpr int ring8[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
-    static constexpr int ring4[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    const std::size_t nv = f.verts.size();
+    int n = 0;
+    const std::vector<int> unknown = number_unknowns(f.fixed, n);
+    // Around each vertex, its quads as (next, opposite, previous) corners.
+    const Incidences<4> in_quads(nv, f.quads);
+    const std::vector<std::uint32_t>& start = in_quads.start;
+    std::vector<std::array<std::uint32_t, 3>> around(in_quads.at.size());
+    for (std::size_t j = 0; j < around.size(); ++j) {
+      const auto& q = f.quads[in_quads.at[j] / 4];
+      const std::uint32_t m = in_quads.at[j] % 4;
+      around[j] = {q[(m + 1) % 4], q[(m + 2) % 4], q[(m + 3) % 4]};
+    }
     Triplets tr;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2), guess(n, 2);
-    for (int j = 1; j < Q; ++j)
-      for (int i = 1; i < P; ++i) {
-        const int r = unknown(i, j);
-        tr.emplace_back(r, r, 1.0);
-        guess(r, 0) = static_cast<double>(i) / P, guess(r, 1) = static_cast<double>(j) / Q;
-        std::vector<std::array<int, 2>> nb;
-        std::vector<double> w;
-        if (mean_value) {
-          std::vector<Point3> ring;
-          for (const auto& o : ring8) nb.push_back({i + o[0], j + o[1]}), ring.push_back(mesh_.points[f.at(i + o[0], j + o[1])]);
-          w = ring_weights(mesh_.points[f.at(i, j)], ring);
-        } else {
-          for (const auto& o : ring4) nb.push_back({i + o[0], j + o[1]});
-          w.assign(4, 0.25);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2), guess = Eigen::MatrixXd::Constant(n, 2, 0.5);
+    std::vector<std::uint32_t> nb;
+    std::vector<Point3> ring;
+    std::vector<double> w;
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      const int r = unknown[v];
+      if (r < 0) continue;
+      tr.emplace_back(r, r, 1.0);
+      nb.clear(), ring.clear();
+      const std::uint32_t first = start[v], count = start[v + 1] - first;
+      if (mean_value) {
+        std::uint32_t at = first;
+        for (std::uint32_t step = 0; step < count; ++step) {
+          nb.push_back(around[at][0]), nb.push_back(around[at][1]);
+          const std::uint32_t previous = around[at][2];
+          for (std::uint32_t j = first; j < first + count; ++j)
+            if (around[j][0] == previous) at = j;
         }
-        for (std::size_t k = 0; k < nb.size(); ++k) {
-          const auto [x, y] = nb[k];
-          if (x > 0 && x < P && y > 0 && y < Q)
-            tr.emplace_back(r, unknown(x, y), -w[k]);
-          else
-            for (int d = 0; d < 2; ++d) rhs(r, d) += w[k] * f.st[idx(x, y)][d];
-        }
+        for (const std::uint32_t u : nb) ring.push_back(mesh_.points[f.verts[u]]);
+        w = ring_weights(mesh_.points[f.verts[v]], ring);
+      } else {
+        for (std::uint32_t j = first; j < first + count; ++j) nb.push_back(around[j][0]);
+        w.assign(nb.size(), 1.0 / static_cast<double>(nb.size()));
       }
+      for (std::size_t j = 0; j < nb.size(); ++j) {
+        if (unknown[nb[j]] >= 0)
+          tr.emplace_back(r, unknown[nb[j]], -w[j]);
+        else
+          for (int d = 0; d < 2; ++d) rhs(r, d) += w[j] * f.st[nb[j]][d];
+      }
+    }
     Sparse a(n, n);
     a.setFromTriplets(tr.begin(), tr.end());
     const Eigen::MatrixXd x = solve_system(a, rhs, guess);
-    for (int j = 1; j < Q; ++j)
-      for (int i = 1; i < P; ++i) f.st[idx(i, j)] = {x(unknown(i, j), 0), x(unknown(i, j), 1)};
+    for (std::size_t v = 0; v < nv; ++v)
+      if (unknown[v] >= 0) f.st[v] = {x(unknown[v], 0), x(unknown[v], 1)};
     return count_folds(f);
   }
 
@@ -602,20 +931,20 @@ class Reparameterization {
   }
 
   void parameterize_block(std::size_t b) {
-    const Block_lattice& l = blocks_[b];
+    const Block& k = blocks_[b];
     std::vector<Param3>& u = block_params_[b];
-    u.assign(l.vertices.size(), {0, 0, 0});
+    u.assign(k.vertex.size(), {0, 0, 0});
     for (int f = 0; f < 6; ++f) {
       const int n = f / 2, side = f % 2, pa = face_axes[n][0], qa = face_axes[n][1];
       const Face_view& fv = block_faces_[b][f];
       const B_face& face = faces_[fv.id];
-      walk_face(l, f, fv, face.P, face.Q, [&](std::size_t at, std::size_t on_face) {
-        const Param2 st = fv.sym.view_param(face.st[on_face]);
-        Param3& p = u[at];
+      for (const auto& [v, w] : fv.vertices) {
+        const Param2 st = fv.sym.view_param(face.st[w]);
+        Param3& p = u[v];
         p[n] = side, p[pa] = st[0], p[qa] = st[1];
-      });
+      }
     }
-    if (l.size[0] < 2 || l.size[1] < 2 || l.size[2] < 2) {
+    if (std::find(k.boundary.begin(), k.boundary.end(), 0) == k.boundary.end()) {
       report_.folded_tets += count_folds(b);
       return;
     }
@@ -628,84 +957,89 @@ class Reparameterization {
     report_.folded_tets += count_folds(b);
   }
 
+  /// Solves the block's interior: each vertex the 3D mean value combination
+  /// over the link of its hexes, or the uniform one of its edge neighbours.
   void solve_block(std::size_t b, bool mean_value) {
-    const Block_lattice& l = blocks_[b];
+    const Block& k = blocks_[b];
     std::vector<Param3>& u = block_params_[b];
-    const int A = l.size[0], B = l.size[1], C = l.size[2];
-    const auto unknown = [&](int i, int j, int k) { return ((k - 1) * (B - 1) + (j - 1)) * (A - 1) + (i - 1); };
-    const int n = (A - 1) * (B - 1) * (C - 1);
-    const Link& lk = link();
-    static constexpr int six[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const std::size_t nv = k.vertex.size();
+    int n = 0;
+    const std::vector<int> unknown = number_unknowns(k.boundary, n);
+    // The hexes around each vertex, as hex * 8 + its lattice corner there.
+    const Incidences<8> star(nv, k.corners);
     Triplets tr;
     tr.reserve(static_cast<std::size_t>(n) * (mean_value ? 27 : 7));
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3), guess(n, 3);
-    for (int k = 1; k < C; ++k)
-      for (int j = 1; j < B; ++j)
-        for (int i = 1; i < A; ++i) {
-          const int r = unknown(i, j, k);
-          tr.emplace_back(r, r, 1.0);
-          guess(r, 0) = static_cast<double>(i) / A, guess(r, 1) = static_cast<double>(j) / B,
-                   guess(r, 2) = static_cast<double>(k) / C;
-          std::vector<std::array<int, 3>> nb;
-          std::vector<double> w;
-          if (mean_value) {
-            std::array<Point3, 26> pts;
-            for (int m = 0; m < 26; ++m) {
-              const auto& o = lk.offsets[m];
-              nb.push_back({i + o[0], j + o[1], k + o[2]});
-              pts[m] = mesh_.points[l.at(i + o[0], j + o[1], k + o[2])];
-            }
-            w = link_weights(mesh_.points[l.at(i, j, k)], pts);
-          } else {
-            for (const auto& o : six) nb.push_back({i + o[0], j + o[1], k + o[2]});
-            w.assign(6, 1.0 / 6);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3), guess = Eigen::MatrixXd::Constant(n, 3, 0.5);
+    std::vector<std::uint32_t> slot(nv, none), nb;
+    std::vector<Point3> points;
+    std::vector<std::array<std::uint32_t, 4>> quads;
+    std::vector<double> w;
+    const auto neighbour = [&](std::uint32_t v) {
+      if (slot[v] == none) slot[v] = static_cast<std::uint32_t>(nb.size()), nb.push_back(v), points.push_back(mesh_.points[k.vertex[v]]);
+      return slot[v];
+    };
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      const int r = unknown[v];
+      if (r < 0) continue;
+      tr.emplace_back(r, r, 1.0);
+      nb.clear(), points.clear(), quads.clear();
+      for (std::uint32_t s = star.start[v]; s < star.start[v + 1]; ++s) {
+        const std::size_t p = star.at[s] / 8;
+        const int c = lattice_corner[star.at[s] % 8];  // its io/hex_mesh.h position
+        if (mean_value) {
+          for (const auto& side : hex_faces_outward) {
+            if (std::find(side.begin(), side.end(), c) != side.end()) continue;
+            std::array<std::uint32_t, 4> q{};
+            for (int m = 0; m < 4; ++m) q[m] = neighbour(k.vtk(p, side[m]));
+            quads.push_back(q);
           }
-          for (std::size_t m = 0; m < nb.size(); ++m) {
-            const auto [x, y, z] = nb[m];
-            if (x > 0 && x < A && y > 0 && y < B && z > 0 && z < C)
-              tr.emplace_back(r, unknown(x, y, z), -w[m]);
-            else
-              for (int d = 0; d < 3; ++d) rhs(r, d) += w[m] * u[l.index(x, y, z)][d];
-          }
+        } else {
+          for (const auto& e : hex_edges)
+            if (e[0] == c || e[1] == c) neighbour(k.vtk(p, e[0] == c ? e[1] : e[0]));
         }
+      }
+      if (mean_value)
+        w = link_weights(mesh_.points[k.vertex[v]], points, quads);
+      else
+        w.assign(nb.size(), 1.0 / static_cast<double>(nb.size()));
+      for (std::size_t m = 0; m < nb.size(); ++m) {
+        slot[nb[m]] = none;
+        if (unknown[nb[m]] >= 0)
+          tr.emplace_back(r, unknown[nb[m]], -w[m]);
+        else
+          for (int d = 0; d < 3; ++d) rhs(r, d) += w[m] * u[nb[m]][d];
+      }
+    }
     Sparse a(n, n);
     a.setFromTriplets(tr.begin(), tr.end());
     const Eigen::MatrixXd x = solve_system(a, rhs, guess);
-    for (int k = 1; k < C; ++k)
-      for (int j = 1; j < B; ++j)
-        for (int i = 1; i < A; ++i) {
-          const int r = unknown(i, j, k);
-          u[l.index(i, j, k)] = {x(r, 0), x(r, 1), x(r, 2)};
-        }
+    for (std::size_t v = 0; v < nv; ++v)
+      if (unknown[v] >= 0) u[v] = {x(unknown[v], 0), x(unknown[v], 1), x(unknown[v], 2)};
   }
 
   /// The block's parameter-space tets (Hex_split).
   Cells<3> block_cells(std::size_t b) const {
-    const Block_lattice& l = blocks_[b];
+    const Block& k = blocks_[b];
     const std::vector<Param3>& u = block_params_[b];
     Cells<3> c;
-    for (std::size_t v = 0; v < l.vertices.size(); ++v) c.add(u[v], mesh_.points[l.vertices[v]]);
+    for (std::size_t v = 0; v < k.vertex.size(); ++v) c.add(u[v], mesh_.points[k.vertex[v]]);
     const Hex_split& hs = hex_split();
-    c.cells.reserve(l.hexes() * 24);
-    for (int k = 0; k < l.size[2]; ++k)
-      for (int j = 0; j < l.size[1]; ++j)
-        for (int i = 0; i < l.size[0]; ++i) {
-          std::array<std::uint32_t, 15> local{};
-          std::array<std::uint32_t, 8> corners{};
-          for (int m = 0; m < 8; ++m)
-            corners[m] = local[m] = static_cast<std::uint32_t>(l.index(i + (m & 1), j + (m >> 1 & 1), k + (m >> 2)));
-          for (int f = 0; f < 6; ++f) {
-            std::array<std::uint32_t, 4> q{};
-            for (int m = 0; m < 4; ++m) q[m] = local[hs.face_corners[f][m]];
-            local[8 + f] = c.centroid(q);
-          }
-          local[14] = c.centroid(corners);
-          for (int t = 0; t < 24; ++t) {
-            const auto& tet = hs.tets[t];
-            c.cells.push_back({local[tet[0]], local[tet[1]], local[tet[2]], local[tet[3]]});
-            c.sign.push_back(hs.sign[t]);
-          }
-        }
+    c.cells.reserve(k.hexes.size() * 24);
+    for (const auto& corners : k.corners) {
+      std::array<std::uint32_t, 15> local{};
+      std::copy(corners.begin(), corners.end(), local.begin());
+      for (int f = 0; f < 6; ++f) {
+        std::array<std::uint32_t, 4> q{};
+        for (int m = 0; m < 4; ++m) q[m] = local[hs.face_corners[f][m]];
+        local[8 + f] = c.centroid(q);
+      }
+      local[14] = c.centroid(corners);
+      for (int t = 0; t < 24; ++t) {
+        const auto& tet = hs.tets[t];
+        c.cells.push_back({local[tet[0]], local[tet[1]], local[tet[2]], local[tet[3]]});
+        c.sign.push_back(hs.sign[t]);
+      }
+    }
     return c;
   }
 
@@ -723,13 +1057,10 @@ class Reparameterization {
   Cells<2> face_cells(const B_face& f) const {
     Cells<2> c;
     for (std::size_t v = 0; v < f.verts.size(); ++v) c.add(f.st[v], mesh_.points[f.verts[v]]);
-    for (int j = 0; j < f.Q; ++j)
-      for (int i = 0; i < f.P; ++i) {
-        const auto v = [&](int x, int y) { return static_cast<std::uint32_t>(static_cast<std::size_t>(y) * (f.P + 1) + x); };
-        const std::array<std::uint32_t, 4> q{v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)};
-        const std::uint32_t m = c.centroid(q);
-        for (int e = 0; e < 4; ++e) c.cells.push_back({q[e], q[(e + 1) % 4], m}), c.sign.push_back(1.0);
-      }
+    for (const auto& q : f.quads) {
+      const std::uint32_t m = c.centroid(q);
+      for (int e = 0; e < 4; ++e) c.cells.push_back({q[e], q[(e + 1) % 4], m}), c.sign.push_back(1.0);
+    }
     return c;
   }
 
@@ -759,20 +1090,22 @@ class Reparameterization {
       edges_[e].group = g;
     }
     report_.sheet_groups = static_cast<std::size_t>(groups);
-    // Mean hex edge length, over the B-edges' mesh edges (every mesh edge
-    // lies in a block, but interior ones on no B-edge; the blocks' lattice
-    // edges are all of them).
+    // Mean hex edge length over each block's edges (an edge on a B-face
+    // once for each block that holds it).
     double total = 0;
     std::size_t count = 0;
-    for (const Block_lattice& l : blocks_)
-      for (int k = 0; k <= l.size[2]; ++k)
-        for (int j = 0; j <= l.size[1]; ++j)
-          for (int i = 0; i <= l.size[0]; ++i) {
-            const Point3& p = mesh_.points[l.at(i, j, k)];
-            if (i < l.size[0]) total += distance(p, mesh_.points[l.at(i + 1, j, k)]), ++count;
-            if (j < l.size[1]) total += distance(p, mesh_.points[l.at(i, j + 1, k)]), ++count;
-            if (k < l.size[2]) total += distance(p, mesh_.points[l.at(i, j, k + 1)]), ++count;
-          }
+    std::vector<std::uint64_t> block_edges;
+    for (const Block& k : blocks_) {
+      block_edges.clear();
+      for (const auto& corners : k.corners)
+        for (const auto& e : hex_edges)
+          block_edges.push_back(edge_key(corners[lattice_corner[e[0]]], corners[lattice_corner[e[1]]]));
+      std::sort(block_edges.begin(), block_edges.end());
+      block_edges.erase(std::unique(block_edges.begin(), block_edges.end()), block_edges.end());
+      for (const std::uint64_t e : block_edges)
+        total += distance(mesh_.points[k.vertex[e >> 32]], mesh_.points[k.vertex[e & 0xffffffffu]]);
+      count += block_edges.size();
+    }
     const double mean_edge = count ? total / static_cast<double>(count) : 1.0;
     delta_.assign(groups, 0.0);
     std::vector<int> members(groups, 0);
@@ -817,7 +1150,7 @@ class Reparameterization {
       for (std::size_t c = 0; c < classes.size(); ++c)
         for (const int step : {-1, 1}) {
           const int g = classes[c].front();
-          if (group_n_[g] + step < 1) continue;
+          if (group_n_[g] + step < std::max(1, options_.min_group_edges)) continue;
           move(classes[c], step);
           const std::size_t n = estimate(group_n_);
           move(classes[c], -step);
@@ -873,7 +1206,7 @@ class Reparameterization {
   }
 
   int count_of(int group, double w) const {
-    return std::max(1, static_cast<int>(std::lround(w * delta_[group])));
+    return std::max(std::max(1, options_.min_group_edges), static_cast<int>(std::lround(w * delta_[group])));
   }
   /// The hexes with every group's count at weight w.
   std::size_t estimate(double w) const {
@@ -998,12 +1331,22 @@ class Reparameterization {
         }
   }
 
+
   const Hex_mesh& mesh_;
-  const std::vector<Block_lattice>& blocks_;
+  const Block_partition& partition_;
+  const std::vector<std::uint32_t>& block_of_;
+  const std::vector<Block_lattice>* frames_;
   const Reparam_options& options_;
   Reparam_report& report_;
+  std::vector<Block> blocks_;
+  std::vector<std::uint32_t> position_;  ///< by hex: its index in its block
+  std::vector<std::uint32_t> partner_;   ///< quad_partners
+  std::vector<char> cut_;                ///< by quad: a cut quad (either side)
+  std::unordered_set<std::uint64_t> b_edge_;  ///< mesh edges on B-edges
+  std::vector<char> node_;               ///< by mesh vertex
   std::vector<B_edge> edges_;
   std::vector<B_face> faces_;
+  std::vector<std::uint32_t> face_of_quad_, quad_in_face_;  ///< by quad hex * 6 + side of the block defining the face
   std::unordered_map<std::uint64_t, std::pair<int, int>> segment_;  ///< mesh edge -> (B-edge, segment)
   std::vector<std::array<Edge_view, 12>> block_edges_;
   std::vector<std::array<Face_view, 6>> block_faces_;
@@ -1016,10 +1359,17 @@ class Reparameterization {
 
 }  // namespace
 
+Reparam_result reparameterize(const Hex_mesh& mesh, const Block_partition& blocks, const Reparam_options& options,
+                              Reparam_report& report) {
+  report = {};
+  return Reparameterization(mesh, blocks, nullptr, options, report).run();
+}
+
 Reparam_result reparameterize(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks,
                               const Reparam_options& options, Reparam_report& report) {
+  const Block_partition partition = block_partition_of(mesh, blocks);
   report = {};
-  return Reparameterization(mesh, blocks, options, report).run();
+  return Reparameterization(mesh, partition, &blocks, options, report).run();
 }
 
 }  // namespace hexcmap

@@ -17,6 +17,7 @@
 #include "hexcmap/reparam/remesh.h"
 #include "hexcmap/reparam/reparameterize.h"
 #include "hexcmap/report/base_complex_info.h"
+#include "hex_volume.h"
 
 namespace hexcmap {
 namespace {
@@ -29,19 +30,7 @@ Reparam_result reparameterize_own(Hex_mesh& mesh, std::size_t target, Reparam_re
   return reparameterize(mesh, b.block_lattices, o, r);
 }
 
-/// A hex's volume with each quad cut into 4 triangles at its centroid: the
-/// same from each of its 24 vertex orders (exact for a parallelepiped).
-double hex_volume(const Hex_mesh& m, const Hex_vertices& h) {
-  const auto p = [&](int c) { return Eigen::Vector3d(m.points[h[c]].data()); };
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 8; ++c) centre += p(c) / 8;
-  double v = 0;
-  for (const auto& f : hex_faces_outward) {
-    const Eigen::Vector3d mid = (p(f[0]) + p(f[1]) + p(f[2]) + p(f[3])) / 4 - centre;
-    for (int e = 0; e < 4; ++e) v += mid.dot((p(f[e]) - centre).cross(p(f[(e + 1) % 4]) - centre)) / 6;
-  }
-  return v;
-}
+using test::hex_volume;
 
 RC_GTEST_PROP(Reparameterize, AnAffineGridIsSampledByItsAffineMap, ()) {
   const int a = *rc::gen::inRange(1, 5), b = *rc::gen::inRange(1, 5), c = *rc::gen::inRange(1, 5);

@@ -2,8 +2,26 @@
 // plain arrays: what the re-parameterization (reparam/reparameterize.h)
 // takes and gives.
 //
-// A block is a topological cube made of an a x b x c grid of the mesh's
-// hexes; it is held as the grid of its (a+1)(b+1)(c+1) vertex ids, x
+// General form: Block_partition, a partition of the mesh's hexes into
+// blocks, each a topological cube (its faces need not be grids of quads,
+// they may be zig-zag patches).  The structure it defines:
+//   - face quads: the mesh's boundary quads, the quads between hexes of
+//     different blocks, and the cut quads;
+//   - a mesh edge is on a B-edge iff it is irregular (an interior edge of
+//     valence != 4, a boundary edge in != 2 hexes) or 3 or more face quads
+//     hold it;
+//   - nodes: the vertices with 3 or more B-edge mesh edges (a vertex with
+//     exactly 1 is an error); a B-edge is a chain of B-edge mesh edges
+//     from node to node;
+//   - each block's boundary (its face quads, a cut quad twice) splits at
+//     B-edge mesh edges into connected patches, its B-faces: there must be
+//     exactly 6, each a disc with 4 nodes on its boundary loop (its
+//     corners), glued as a cube's faces are: 8 corners each in 3 faces,
+//     12 sides each a B-edge.  A block's vertices are the mesh vertices of
+//     its hexes with those on a cut taken once per side.
+// Lattice form: Block_lattice, a block as an a x b x c grid of the mesh's
+// hexes (what the base-complex gives and what the re-parameterization
+// outputs).  It is held as the grid of its (a+1)(b+1)(c+1) vertex ids, x
 // fastest.  Lattice point (i, j, k) with 0 <= i <= a, ... is the vertex
 // at corner (i - i', j - j', k - k') of hex (i', j', k') of the grid; the
 // hexes of a block are oriented as io/hex_mesh.h's unit cube is: corner
@@ -18,12 +36,15 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
+
+#include "hexcmap/io/hex_mesh.h"
 
 namespace hexcmap {
 
 /// Vertex position 0..7 of io/hex_mesh.h at corner (dx, dy, dz) of a hex:
-/// lattice_corner[dx + 2 dy + 4 dz].
+/// lattice_corner[dx + 2 dy + 4 dz].  (It is its own inverse.)
 inline constexpr std::array<int, 8> lattice_corner = {0, 1, 3, 2, 4, 5, 7, 6};
 
 struct Block_lattice {
@@ -36,5 +57,34 @@ struct Block_lattice {
   std::uint32_t at(int i, int j, int k) const { return vertices[index(i, j, k)]; }
   std::size_t hexes() const { return static_cast<std::size_t>(size[0]) * size[1] * size[2]; }
 };
+
+/// A block structure as a partition of the mesh's hexes: the general form
+/// (its rules above).
+struct Block_partition {
+  std::vector<std::uint32_t> block_of_hex;  ///< by hex of the mesh; blocks 0..B-1, each non-empty
+  /// Quads given as hex * 6 + side (io/hex_mesh.h's face order) that are block faces although the same
+  /// block lies on both sides (a block glued to itself across a cut); usually empty.
+  std::vector<std::uint32_t> cut_quads;
+};
+
+/// Thrown when a block structure is not one on the mesh (what() names the
+/// block and what is wrong, e.g. "block 3: 7 faces").
+struct Block_structure_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// By quad hex * 6 + side (hex_faces_outward's order), the same quad seen
+/// from the hex on its other side (hex' * 6 + side'), or ~0u on the mesh's
+/// boundary.
+/// \pre every quad is held by at most two hexes (a manifold hex mesh)
+std::vector<std::uint32_t> quad_partners(const Hex_mesh& mesh);
+
+/// The partition of a lattice block structure (same block numbering): each
+/// lattice cell's hex, and as cut quads the quads on a lattice's boundary
+/// with that block on both sides.
+/// \throws Block_structure_error when a lattice has a wrong size or vertex
+///         id, a cell that is no hex of the mesh, or a hex is in no block
+///         or in two
+Block_partition block_partition_of(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks);
 
 }  // namespace hexcmap

@@ -2,21 +2,33 @@
 // and discretization of a hex mesh from a block structure on it (the
 // paper's §5.1-5.2); plain arrays, Eigen inside.
 //
-// 1. Entities.  The blocks' corners (nodes), their 12 edges (B-edges, each
-//    a chain of mesh edges, known by its smallest mesh edge) and 6 faces
-//    (B-faces, known by their smallest quad) are found once; a B-edge or
-//    B-face several blocks hold is parameterized and sampled once, and each
-//    block reads it through the symmetry that maps its view onto it.
+// 1. Entities.  The block structure is a partition of the hexes
+//    (Block_partition; the rules that make blocks, B-faces, B-edges and
+//    nodes of it are block_structure.h's).  Each block's boundary is cut at
+//    B-edges into its 6 faces and given a cube frame: corner 0 at its
+//    corner of the smallest mesh vertex, +x toward the neighbour corner
+//    whose first mesh vertex along the side is the smallest, y and z so
+//    that the frame is right-handed.  A B-edge (a chain of mesh edges,
+//    known by its first one) or a B-face (a disc of quads, known by its
+//    quads) several blocks hold is parameterized and sampled once, in the
+//    frame of the first block that holds it; each other block reads it
+//    through the symmetry that maps its view onto it.  The lattice overload
+//    converts with block_partition_of and takes the same path, with each
+//    lattice's frame as its block's cube frame (so its output is numbered
+//    as the lattices are).
 // 2. Parameterization (§5.1).  Each B-edge by arc length onto [0, 1]; each
 //    B-face's interior vertices by Floater's mean value weights over their
-//    8 lattice neighbours (reparam/mean_value.h), its boundary fixed by its
-//    B-edges, onto [0, 1]^2 (one sparse LU solve per face); each block's
-//    interior vertices by Ju-Schaefer-Warren 3D mean value weights over the
-//    link of their 8 hexes (24 quads, each cut into 4 triangles at its
-//    centroid, whose weight goes to the quad's corners), its boundary fixed
-//    by its B-faces, onto [0, 1]^3 (Jacobi-preconditioned BiCGSTAB from the
-//    lattice coordinates, sparse LU if that does not converge; small
-//    systems by sparse LU).
+//    ordered 1-ring in the face (reparam/mean_value.h; for a vertex with k
+//    quads around it the 2k-gon of its edge neighbours and the quads'
+//    opposite corners: on a grid its 8 lattice neighbours), its boundary
+//    fixed by its B-edges, onto [0, 1]^2 (one sparse solve per face); each
+//    block's interior vertices by Ju-Schaefer-Warren 3D mean value weights
+//    over the link of their hexes (each hex's 3 quads away from the vertex,
+//    each cut into 4 triangles at its centroid, whose weight goes to the
+//    quad's corners), its boundary fixed by its B-faces, onto [0, 1]^3.
+//    Systems over 2000 unknowns by Jacobi-preconditioned BiCGSTAB from the
+//    centre of the domain, sparse LU if that does not converge; smaller
+//    ones by sparse LU.
 // 3. Folds.  Each hex of a block is cut into 24 tets, one per edge of each
 //    of its quads, with the quad's centroid and the hex's (the split of the
 //    authors' code); each B-face quad into 4 triangles at its centroid.  A
@@ -26,12 +38,14 @@
 //    starts at (a split along one diagonal, as Kuhn's 6 tets or the paper's
 //    5, would: the result would change under a relabelling of the mesh).  A
 //    tet (triangle) whose parameter-space volume (area) has not the sign of
-//    its lattice image is folded.  A B-face or block with a folded cell is
-//    solved again with uniform weights over its edge neighbours (a Tutte
-//    map); folds left after that are counted in the report.
-// 4. Sizing (§5.2).  B-edges are grouped by parallelism within blocks (the
-//    base-complex sheets, union-find).  delta_g = mean over the group's
-//    B-edges of length / mean hex edge length (eq. 2); each B-edge of the
+//    its image in the hex's own unit cube is folded.  A B-face or block with
+//    a folded cell is solved again with uniform weights over its edge
+//    neighbours (a Tutte map); folds left after that are counted in the
+//    report.
+// 4. Sizing (§5.2).  B-edges are grouped by parallelism within blocks
+//    (opposite sides of a block's faces: the base-complex sheets,
+//    union-find).  delta_g = mean over the group's B-edges of length / mean
+//    hex edge length (each block's mesh edges) (eq. 2); each B-edge of the
 //    group gets n_g = max(1, round(w delta_g)) hex edges.  The paper's
 //    w = cbrt(N / sum over blocks of delta_x delta_y delta_z) (eq. 3) is the
 //    start; since rounding makes sum n_x n_y n_z drift from N (ceil, the
@@ -52,7 +66,9 @@
 //    triangles / tets (a uniform grid of buckets over the unit square /
 //    cube, not a scan) and interpolated barycentrically.  A point no cell
 //    holds (a gap or fold of the map) goes to the cell it is least outside
-//    of, its barycentric coordinates clamped, and is counted.
+//    of, its barycentric coordinates clamped, and is counted.  The output is
+//    structured by construction: each block an n_x x n_y x n_z lattice in
+//    its cube frame.
 #pragma once
 
 #include <cstddef>
@@ -75,6 +91,9 @@ struct Reparam_options {
   /// of it is on the boundary; a B-face's points are surface points if every
   /// vertex of it is on the boundary; block points are interior.
   const Boundary_features* features = nullptr;
+  /// The fewest hex edges a B-edge gets (>= 1).  2 inserts layers where a
+  /// block is one hex thick (the correction's Fig. 13).
+  int min_group_edges = 1;
 };
 
 struct Reparam_report {
@@ -97,18 +116,24 @@ struct Reparam_result {
   std::vector<Vertex_role> role;      ///< by output vertex; empty without options.features
 };
 
-/// Thrown when `blocks` is not a block structure on the mesh (what() names
-/// the block and what is wrong).
-struct Block_structure_error : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
+/// \pre mesh is a valid hex mesh (its hexes positively oriented) and
+///      blocks a partition of its hexes (block_structure.h)
+/// \throws Block_structure_error when a block is no topological cube under
+///         block_structure.h's rules (what() names the block and the fault:
+///         "block 3: 7 faces", "block 3: face 2 has 5 corners", ...), or
+///         two blocks hold a B-edge or B-face differently
+/// \post the result's hexes are those of its blocks' lattices (block order
+///       kept); two blocks that share a B-face share its output points; the
+///       output's points depend on the mesh's geometry and the partition,
+///       not on its vertex, hex or block numbering (up to rounding)
+Reparam_result reparameterize(const Hex_mesh& mesh, const Block_partition& blocks, const Reparam_options& options,
+                              Reparam_report& report);
 
-/// \pre mesh is a valid hex mesh (its hexes positively oriented) and blocks
-///      a block structure on it (block_structure.h)
-/// \throws Block_structure_error when a lattice has a wrong size or vertex
-///         id, or two blocks hold a B-edge or B-face differently
-/// \post the result's hexes are those of its blocks' lattices; two blocks
-///       that share a B-face share its output points
+/// reparameterize(mesh, block_partition_of(mesh, blocks), options, report),
+/// each block's cube frame the lattice's (the same points, numbered in the
+/// lattices' frames).
+/// \throws Block_structure_error also when a lattice has a wrong size or
+///         vertex id (block_partition_of)
 Reparam_result reparameterize(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks,
                               const Reparam_options& options, Reparam_report& report);
 
