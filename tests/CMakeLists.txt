@@ -99,3 +99,8 @@ add_executable(test_graph graph/test_yen_ksp.cpp)
 target_include_directories(test_graph PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(test_graph PRIVATE Boost::boost rapidcheck rapidcheck_gtest GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_graph DISCOVERY_TIMEOUT 60)
+
+# The candidate correction (§4.4) on generated meshes.
+add_executable(test_correction correction/test_correction.cpp)
+target_link_libraries(test_correction PRIVATE hexcmap_correction hexcmap_report hexcmap_generate hexcmap_io hexcmap_geometry hexcmap_quality rapidcheck rapidcheck_gtest GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_correction DISCOVERY_TIMEOUT 60)

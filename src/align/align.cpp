@@ -1,5 +1,7 @@
 #include "hexcmap/align/align.h"
 
+#include "align_stages.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -536,27 +538,9 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
 
 }  // namespace
 
-Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& o) {
-  if (const std::string problem = align_options_problem(o); !problem.empty())
-    throw std::invalid_argument("align: " + problem);
-  const auto t0 = Clock::now();
-  Align_report r;
-  r.hexes_before = input.hexes.size();
-  Hex_map h;
-  Hex_mesh arrays = input;  // the builder may re-orient a wholly mirrored mesh
-  r.warnings = build_hex_map(arrays, h).warnings;
-  r.sj_before = summarize_quality(arrays);
-
-  stage(o, "features");
-  const Boundary_features features = detect_features(arrays, o.feature_angle);
-  r.feature_corners = features.corners;
-  r.feature_curve_vertices = features.curve_vertices;
-  const std::string input_signature = signature(extract_singularity(h), false);
-  for (std::uint32_t v = 0; v < h.vertices.size(); ++v) {
-    std::uint32_t& flags = h.lcc.info_of_attribute<0>(h.vertices[v]).flags;
-    if (features.role[v] == Vertex_role::corner) flags |= feature_corner;
-    if (features.role[v] == Vertex_role::curve) flags |= on_feature_curve;
-  }
+/// Steps 2-3d: removals by collapse and the geometry after them.
+void align_by_collapse(Hex_map& h, const Hex_mesh& input, const Hex_mesh& arrays, const Boundary_features& features,
+                       const Align_options& o, Align_report& r, Hex_mesh& output) {
   const Hex_mesh start = export_hex_mesh(h);
   const Vertex_tags start_tags = vertex_tags(h);
   std::optional<Reference> reference;
@@ -655,6 +639,34 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     r.seconds_reparameterization = since(tr);
   }
 
+}
+
+Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options& o) {
+  if (const std::string problem = align_options_problem(o); !problem.empty())
+    throw std::invalid_argument("align: " + problem);
+  const auto t0 = Clock::now();
+  Align_report r;
+  r.hexes_before = input.hexes.size();
+  Hex_map h;
+  Hex_mesh arrays = input;  // the builder may re-orient a wholly mirrored mesh
+  r.warnings = build_hex_map(arrays, h).warnings;
+  r.sj_before = summarize_quality(arrays);
+
+  stage(o, "features");
+  const Boundary_features features = detect_features(arrays, o.feature_angle);
+  r.feature_corners = features.corners;
+  r.feature_curve_vertices = features.curve_vertices;
+  const std::string input_signature = signature(extract_singularity(h), false);
+  for (std::uint32_t v = 0; v < h.vertices.size(); ++v) {
+    std::uint32_t& flags = h.lcc.info_of_attribute<0>(h.vertices[v]).flags;
+    if (features.role[v] == Vertex_role::corner) flags |= feature_corner;
+    if (features.role[v] == Vertex_role::curve) flags |= on_feature_curve;
+  }
+  if (o.removal == Align_removal::correction)
+    align_by_correction(arrays, o, r, output);
+  else
+    align_by_collapse(h, input, arrays, features, o, r, output);
+
   stage(o, "checks");
   Hex_map check;
   try {
@@ -690,6 +702,12 @@ std::string align_options_problem(const Align_options& o) {
     return "beam_width and max_collapses apply to the search order only";
   if (!o.refine && o.target_hexes != 0 && !(o.optimize && o.geometry == Align_geometry::reparameterization))
     return "target_hexes applies only with refine or the re-parameterization";
+  if (o.removal == Align_removal::correction) {
+    if (o.search) return "the search order applies to the collapse removal only";
+    if (o.geometry == Align_geometry::collapse) return "the collapse geometry applies to the collapse removal only";
+  } else if (o.seed != 0) {
+    return "seed applies to the correction removal only";
+  }
   const bool each_removal = !o.search && o.optimize && o.check_each_removal;
   if (!each_removal) {
     const char* mode = o.search ? "the search order" : !o.optimize ? "optimize off" : "check_each_removal off";

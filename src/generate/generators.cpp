@@ -56,6 +56,30 @@ Hex_mesh grid(int nx, int ny, int nz) {
   return m;
 }
 
+Hex_mesh rotated_edge_slab(int nx, int ny, int layers, int offset) {
+  if (nx < 7 || layers < 1 || offset < 0 || ny < offset + 3)
+    throw std::invalid_argument("rotated_edge_slab: needs nx >= 7, ny >= offset + 3, layers >= 1, offset >= 0");
+  Hex_mesh m = grid(nx, ny, layers);
+  auto id = [&](int a, int b, int k) { return static_cast<std::uint32_t>((k * (ny + 1) + b) * (nx + 1) + a); };
+  for (const auto [i, j] : {std::array<int, 2>{1, 1}, std::array<int, 2>{nx - 3, 1 + offset}}) {
+    for (int k = 0; k <= layers; ++k) {
+      m.points[id(i + 1, j, k)][1] -= 0.35;
+      m.points[id(i + 1, j + 1, k)][1] += 0.35;
+    }
+    for (int k = 0; k < layers; ++k) {
+      const auto hex = [&](std::array<std::array<int, 2>, 4> q) {
+        return Hex_vertices{id(q[0][0], q[0][1], k),     id(q[1][0], q[1][1], k),     id(q[2][0], q[2][1], k),
+                            id(q[3][0], q[3][1], k),     id(q[0][0], q[0][1], k + 1), id(q[1][0], q[1][1], k + 1),
+                            id(q[2][0], q[2][1], k + 1), id(q[3][0], q[3][1], k + 1)};
+      };
+      const std::size_t left = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+      m.hexes[left] = hex({{{i, j}, {i + 1, j}, {i + 2, j}, {i + 2, j + 1}}});
+      m.hexes[left + 1] = hex({{{i, j}, {i + 2, j + 1}, {i + 1, j + 1}, {i, j + 1}}});
+    }
+  }
+  return m;
+}
+
 Hex_mesh singular_column(int n, int s, int layers) {
   if (n < 3 || s < 1 || layers < 1)
     throw std::invalid_argument("singular_column: needs n >= 3, s >= 1, layers >= 1");

@@ -25,7 +25,9 @@ Sheets_info analyze_sheets(Hex_mesh& mesh, double alpha, const Stage_callback& o
   const auto sheets = clock.run("sheets", [&] { return base_complex_sheets(bc, h, s, alpha); });
   for (const auto& b : sheets) {
     info.sheets.push_back({b.blocks, b.sheet.edges.size(), b.area, b.width, b.outside, b.weight,
-                           b.candidate, b.sheet.orientable, b.sheet.self_intersecting, b.reason});
+                           b.candidate, b.sheet.orientable, b.sheet.self_intersecting, b.reason, {}});
+    const Dart first = edge_chain(bc, h, b.sheet.edges.front()).front();
+    info.sheets.back().edge = {vertex_id(h.lcc, first), vertex_id(h.lcc, h.lcc.beta(first, 1))};
     info.candidates += b.candidate;
   }
   return info;

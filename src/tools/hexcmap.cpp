@@ -319,6 +319,24 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
                             {"hausdorff_ratio", r.hausdorff_collapse}};
   if (o.optimize && o.geometry == Align_geometry::reparameterization)
     j["reparameterization"] = reparameterization_json(r.reparameterization);
+  j["removal"] = o.removal == Align_removal::correction ? "correction" : "collapse";
+  if (o.removal == Align_removal::correction) {
+    const Correction_removal_report& c = r.correction;
+    Json corrected = Json::array(), skipped = Json::array();
+    for (const Correction_step& s : c.steps) {
+      const Correction_report& x = s.correction;
+      corrected.push_back({{"removal", s.removal}, {"weight", s.weight}, {"components_after", s.components_after},
+                           {"refined_first", s.refined}, {"inverted", s.inverted}, {"sj_min", s.sj_min}, {"middle_blocks", x.middle_blocks}, {"width", x.width},
+                           {"parallel_edges", x.parallel_edges}, {"forced_corners", x.forced_corners},
+                           {"configurations", {{"original", x.original}, {"diagonal", x.diagonal}, {"trigonal", x.trigonal}}},
+                           {"diagonal_edges", x.diagonal_edges}, {"paths_tried", x.paths_tried},
+                           {"surface_quads", x.surface_quads}, {"blocks", {x.blocks_before, x.blocks_after}}});
+    }
+    for (const Correction_skip& s : c.skipped)
+      skipped.push_back({{"removal", s.removal}, {"weight", s.weight}, {"reason", s.reason}});
+    j["correction"] = {{"steps", corrected}, {"skipped", skipped}, {"refinements", c.refinements},
+                       {"seconds", c.seconds}};
+  }
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {
       {"removals", r.seconds_removals},
@@ -349,10 +367,21 @@ void print_align(std::ostream& o, const std::string& in, const std::string& out,
   o << "  singularity structure " << (r.singularity_preserved ? "kept" : "CHANGED") << ", components "
     << (r.components_confirmed ? "confirmed" : "NOT confirmed") << " on the output; hausdorff ratio "
     << fixed(r.hausdorff_ratio) << "\n";
-  o << "  geometry: " << (r.reparameterized ? "re-parameterization" : "collapse") << "; collapse geometry "
-    << r.hexes_collapse << " hexes, scaled Jacobian mean/min " << fixed(r.sj_collapse.mean, 3) << "/"
-    << fixed(r.sj_collapse.min, 3) << ", inverted " << r.sj_collapse.inverted << ", hausdorff ratio "
-    << fixed(r.hausdorff_collapse) << "\n";
+  if (opt.removal == Align_removal::correction) {
+    const Correction_removal_report& c = r.correction;
+    std::size_t original = 0, diagonal = 0, trigonal = 0;
+    for (const Correction_step& s : c.steps)
+      original += s.correction.original, diagonal += s.correction.diagonal, trigonal += s.correction.trigonal;
+    o << "  removal: correction (§4.4); patches " << original << " original, " << diagonal << " diagonal, " << trigonal
+      << " trigonal; " << c.refinements << " refinements; " << c.skipped.size() << " candidates skipped";
+    if (!c.skipped.empty()) o << " (first: " << c.skipped.front().reason << ")";
+    o << "\n  geometry: " << (r.reparameterized ? "remeshed against the input" : "as sampled from B'") << "\n";
+  } else {
+    o << "  geometry: " << (r.reparameterized ? "re-parameterization" : "collapse") << "; collapse geometry "
+      << r.hexes_collapse << " hexes, scaled Jacobian mean/min " << fixed(r.sj_collapse.mean, 3) << "/"
+      << fixed(r.sj_collapse.min, 3) << ", inverted " << r.sj_collapse.inverted << ", hausdorff ratio "
+      << fixed(r.hausdorff_collapse) << "\n";
+  }
   o << "  boundary features: " << r.feature_corners << " corners, " << r.feature_curve_vertices
     << " feature-curve vertices\n";
   o << "  stopped: " << r.stopped << "\n";
@@ -610,6 +639,16 @@ int main(int argc, char** argv) {
                         "reparameterization (default: re-mesh the aligned base-complex, §5.1-5.2, with the input's "
                         "hex count) or collapse (the collapse's mesh, restored: the Fig. 8a baseline)")
       ->check(CLI::IsMember({"reparameterization", "collapse"}));
+  std::string removal = "collapse";
+  align_cmd->add_option("--removal", removal,
+                        "collapse (default: each sheet collapsed onto its middle, the geometry restored) or "
+                        "correction (§4.4: onto a zig-zag quad surface through its singularities, the mesh "
+                        "re-parameterized from the simplified base-complex; the singular curves do not move)")
+      ->check(CLI::IsMember({"collapse", "correction"}));
+  std::int64_t seed = 0;
+  align_cmd->add_option("--seed", seed, "--removal correction: seed of the coins among equally good patch corners "
+                                        "(default 0)")
+      ->check(whole_in(0, std::numeric_limits<std::int64_t>::max()));
   align_cmd->add_flag("--no-refine", no_refine, "never split sheets after the removals");
   align_cmd->add_flag("--no-polish", no_polish, "no final max-min polish of the scaled Jacobian");
   bool geometry_once = false;
@@ -725,8 +764,11 @@ int main(int argc, char** argv) {
       std::cerr << "hexcmap: --target-hexes is the refinement's target; not with --no-refine\n";
       return usage;
     }
-    align_options.geometry = geometry == "collapse" || no_optimize ? Align_geometry::collapse
-                                                                   : Align_geometry::reparameterization;
+    align_options.removal = removal == "correction" ? Align_removal::correction : Align_removal::collapse;
+    align_options.seed = static_cast<std::uint64_t>(seed);
+    const bool collapse_geometry =
+        geometry == "collapse" || (no_optimize && align_options.removal == Align_removal::collapse);
+    align_options.geometry = collapse_geometry ? Align_geometry::collapse : Align_geometry::reparameterization;
     if (max_removals >= 0) align_options.max_removals = static_cast<std::size_t>(max_removals);
     align_options.beam_width = static_cast<std::size_t>(beam);
     align_options.max_collapses = static_cast<std::size_t>(budget);

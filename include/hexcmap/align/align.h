@@ -61,11 +61,13 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "hexcmap/correction/remove.h"
 #include "hexcmap/io/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -84,7 +86,22 @@ enum class Align_geometry {
   collapse,            ///< steps 2b-3c only: the collapse's mesh, restored (the Fig. 8a baseline)
 };
 
+/// How a candidate is removed.
+enum class Align_removal {
+  collapse,    ///< steps 2-3d: the sheet collapsed onto its middle, the geometry restored
+  correction,  ///< correction/remove.h: corrected onto a zig-zag quad surface (§4.4), re-parameterized from B'
+};
+
 struct Align_options {
+  /// With correction, the steps below are replaced by correction/remove.h's
+  /// loop; its result then goes through remesh (reparam/remesh.h) against
+  /// the input when `optimize` is on (kept when it passes its checks and
+  /// leaves no more hexes inverted and no lower scaled Jacobian minimum than
+  /// the mesh as sampled), and through step 4.  Options of the collapse
+  /// steps (search, refine, polish, geometry, check_each_removal and the
+  /// step 2' knobs) do not apply to it.
+  Align_removal removal = Align_removal::collapse;
+  std::uint64_t seed = 0;  ///< correction: of its coins among equally good corners
   std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
   double alpha = 6.0;
   bool search = false;             ///< --order search (beam over removal orders)
@@ -155,6 +172,7 @@ struct Align_report {
   Quality_summary sj_collapse;
   double hausdorff_collapse = 0;
   double seconds_reparameterization = 0;
+  Correction_removal_report correction;  ///< the correction's loop (removal == correction)
   std::vector<std::string> warnings;  ///< the input's repairs (e.g. a wholly mirrored mesh re-oriented)
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
 };

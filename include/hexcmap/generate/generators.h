@@ -17,6 +17,21 @@ namespace hexcmap::generate {
 /// \pre nx, ny, nz >= 1
 Hex_mesh grid(int nx, int ny, int nz);
 
+/// An nx x ny x layers grid with two edge rotations: in every layer, the
+/// quad face between the hexes at (i, j) and (i + 1, j) is turned to the
+/// other diagonal of their 2 x 1 hexagon, at (i, j) = (1, 1) and at
+/// (nx - 3, 1 + offset); the two middle vertices of each hexagon are pulled
+/// apart by 0.35 so that the new hexes are convex.
+/// Known structure: per rotation two vertical I3 curves (the middle
+/// vertices) and two I5 curves (the hexagon's corners that gained the
+/// face), each of `layers` edges, ending on the top and bottom boundary.
+/// The two rotations' separation surfaces (along x) are `offset` layers
+/// apart: for offset >= 2 the sheets between them are candidates whose
+/// left and right surfaces carry the two rotations' singular curves (the
+/// misalignment the correction of §4.4 removes by diagonal patches).
+/// \pre nx >= 7, ny >= offset + 3, layers >= 1, offset >= 0
+Hex_mesh rotated_edge_slab(int nx, int ny, int layers, int offset);
+
 /// A column of `layers` layers around one vertical interior edge chain of
 /// valence n: n quad sectors around the axis (each split s x s), extruded.
 /// Known structure (n != 4): the axis is one open I<n> curve of `layers`

@@ -2,6 +2,8 @@
 // plain interface (no CGAL in this header).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,9 @@ struct Sheet_row {
   double weight = 0;                             ///< W_m
   bool candidate = false, orientable = true, self_intersecting = false;
   std::string reason;
+  /// A mesh edge (vertex ids) on one B-edge of the sheet's parallel class:
+  /// names the sheet to plain-array code (correction/correction.h).
+  std::array<std::uint32_t, 2> edge{};
 };
 
 struct Sheets_info {

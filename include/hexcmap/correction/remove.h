@@ -1,0 +1,80 @@
+// hexcmap/correction/remove.h -- the paper's alignment loop (§4.1) with the
+// candidate correction as its removal: each removal corrects the top-ranked
+// candidate (correction/correction.h) and re-parameterizes the mesh from
+// the simplified base-complex B' (reparam/reparameterize.h), so that the
+// next removal starts from a mesh whose base-complex is B'.  Plain arrays.
+//
+// One removal:
+//  1. the mesh's base-complex and its candidates, ranked by W (§4.2-4.3);
+//  2. the first candidate, in rank order, that the correction accepts and
+//     whose re-parameterization passes the checks below; a candidate the
+//     correction refuses because a side is one hex thick (Fig. 13) is tried
+//     again once after the mesh is re-parameterized from its own
+//     base-complex with at least two hex edges per B-edge (the paper's
+//     step 4: "re-parameterize H guided by B", inserting layers only);
+//  3. checks of the re-parameterized mesh: its base-complex is valid, has
+//     fewer components than before and the blocks of B', and its
+//     singularity signature (without lengths) is the input's; otherwise
+//     the candidate is skipped with the reason and the mesh is unchanged.
+// The loop ends after max_removals removals, or when no candidate passes.
+// Every mesh of the loop has target_hexes hexes (re-parameterization
+// discretizes to it), and the singular curves of each lie on those of the
+// one before (B-edges are sampled by arc length along their input chains),
+// hence on the input's.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hexcmap/correction/correction.h"
+#include "hexcmap/io/hex_mesh.h"
+
+namespace hexcmap {
+
+struct Correction_removal_options {
+  std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
+  double alpha = 6.0;            ///< of W (§4.3)
+  std::size_t target_hexes = 0;  ///< 0: the input's hex count
+  Correction_options correction;
+  bool keep_meshes = false;      ///< keep the mesh after each removal (report.meshes)
+  std::function<void(std::size_t removal, std::size_t components)> progress;  ///< after each removal
+};
+
+/// One removal kept.
+struct Correction_step {
+  std::size_t removal = 0, components_after = 0, hexes_after = 0;
+  double weight = 0;
+  bool refined = false;  ///< the mesh was re-parameterized with two layers first
+  std::size_t inverted = 0;  ///< hexes inverted in the re-parameterized mesh
+  double sj_min = 0;         ///< its scaled Jacobian minimum
+  Correction_report correction;
+};
+
+/// A candidate tried and not kept.
+struct Correction_skip {
+  std::size_t removal = 0;  ///< during which removal
+  double weight = 0;
+  std::string reason;
+};
+
+struct Correction_removal_report {
+  std::size_t components_before = 0, components_after = 0;
+  std::size_t candidates_at_start = 0;
+  std::vector<Correction_step> steps;
+  std::vector<Correction_skip> skipped;
+  std::size_t refinements = 0;
+  std::string stopped;  ///< why the loop ended
+  std::vector<Hex_mesh> meshes;  ///< with keep_meshes: the mesh after each removal kept
+  double seconds = 0;
+};
+
+/// \pre mesh builds into a valid hex mesh
+/// \post mesh is the input, or the last re-parameterized mesh whose checks
+///       passed (its base-complex has report.components_after components)
+Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options = {});
+
+}  // namespace hexcmap

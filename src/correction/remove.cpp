@@ -1,0 +1,107 @@
+#include "hexcmap/correction/remove.h"
+
+#include <chrono>
+#include <utility>
+
+#include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/reparam/reparameterize.h"
+#include "hexcmap/report/base_complex_info.h"
+#include "hexcmap/report/sheets_info.h"
+
+namespace hexcmap {
+namespace {
+
+/// The re-parameterized mesh of `blocks` on `mesh`, or the reason it fails.
+template <class Blocks>
+std::string resample(const Hex_mesh& mesh, const Blocks& blocks, std::size_t target, int min_edges, Hex_mesh& out) {
+  Reparam_options o;
+  o.target_hexes = target;
+  o.min_group_edges = min_edges;
+  Reparam_report r;
+  try {
+    out = reparameterize(mesh, blocks, o, r).mesh;
+  } catch (const Block_structure_error& e) {
+    return e.what();
+  }
+  if (r.folded_tets > 0) return std::to_string(r.folded_tets) + " parameter-space tets folded";
+  return {};
+}
+
+bool thin(const std::string& problem) { return problem.find("one hex thick") != std::string::npos; }
+
+}  // namespace
+
+Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Correction_removal_report report;
+  const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
+  Base_complex_info info = analyze_base_complex(mesh);
+  const std::string signature = info.singularity_signature;
+  report.components_before = report.components_after = info.components;
+  bool first = true;
+  std::size_t refined_for = 0;  // the removal for which the mesh was refined
+  while (report.steps.size() < options.max_removals) {
+    const Sheets_info sheets = analyze_sheets(mesh, options.alpha);
+    if (first) report.candidates_at_start = sheets.candidates, first = false;
+    const std::size_t removal = report.steps.size() + 1;
+    bool kept = false, refine = false;
+    for (const Sheet_row& row : sheets.sheets) {
+      if (!row.candidate) continue;
+      Correction_result c = correct_candidate(mesh, info.block_lattices, row.edge, options.correction);
+      if (!c.report.problem.empty()) {
+        refine = refine || thin(c.report.problem);
+        report.skipped.push_back({removal, row.weight, c.report.problem});
+        continue;
+      }
+      Hex_mesh next;
+      std::string problem = resample(mesh, Block_partition{c.block_of_hex, {}}, target, 1, next);
+      Base_complex_info next_info;
+      if (problem.empty()) {
+        next_info = analyze_base_complex(next);
+        if (!next_info.valid) problem = "the re-parameterized mesh's base-complex is not valid: " + next_info.validity;
+        else if (next_info.singularity_signature != signature) problem = "the re-parameterized mesh's singularity signature differs";
+        else if (next_info.blocks != c.report.blocks_after)
+          problem = "the re-parameterized mesh has " + std::to_string(next_info.blocks) + " blocks, B' " +
+                    std::to_string(c.report.blocks_after);
+        else if (next_info.components >= info.components) problem = "the components did not decrease";
+      }
+      if (!problem.empty()) {
+        report.skipped.push_back({removal, row.weight, problem});
+        continue;
+      }
+      const Quality_summary q = summarize_quality(next);
+      mesh = std::move(next);
+      info = std::move(next_info);
+      report.steps.push_back({removal, info.components, mesh.hexes.size(), row.weight, refined_for == removal,
+                              q.inverted, q.min, std::move(c.report)});
+      if (options.keep_meshes) report.meshes.push_back(mesh);
+      report.components_after = info.components;
+      if (options.progress) options.progress(removal, info.components);
+      kept = true;
+      break;
+    }
+    if (kept) continue;
+    if (refine && refined_for != removal) {
+      // Fig. 13: two hex edges at least on every B-edge, then try again.
+      refined_for = removal;
+      Hex_mesh refined;
+      if (resample(mesh, info.block_lattices, target, 2, refined).empty()) {
+        Base_complex_info refined_info = analyze_base_complex(refined);
+        if (refined_info.valid && refined_info.singularity_signature == signature &&
+            refined_info.components == info.components) {
+          mesh = std::move(refined);
+          info = std::move(refined_info);
+          ++report.refinements;
+          continue;
+        }
+      }
+    }
+    report.stopped = sheets.candidates ? "no candidate could be corrected" : "no candidate left";
+    break;
+  }
+  if (report.stopped.empty()) report.stopped = "the limit of removals was reached";
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace hexcmap
