@@ -18,7 +18,9 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
   co.target_hexes = o.target_hexes;
   co.correction.seed = o.seed;
   if (o.progress)
-    co.progress = [&](std::size_t removal, std::size_t components) { o.progress({removal, 0, 0, components, 0}); };
+    co.progress = [&](const Correction_step& s) {
+      o.progress({s.removal, s.correction.width, s.hexes_after, s.components_after, s.weight});
+    };
   co.keep_meshes = o.optimize;
   Hex_mesh mesh = arrays;
   r.correction = remove_by_correction(mesh, co);

@@ -76,7 +76,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
                               q.inverted, q.min, std::move(c.report)});
       if (options.keep_meshes) report.meshes.push_back(mesh);
       report.components_after = info.components;
-      if (options.progress) options.progress(removal, info.components);
+      if (options.progress) options.progress(report.steps.back());
       kept = true;
       break;
     }

@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hexcmap/align/align.h"
+#include "hexcmap/correction/correction.h"
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/cmap/split_nonmanifold.h"
@@ -221,7 +222,17 @@ void write_base_complex_output(const std::string& out, const Hex_mesh& mesh, con
   write_annotated(out, mesh, {component, block, singular, valence}, lines, 0, 3);
 }
 
-Json sheets_json(const std::string& path, const Sheets_info& s) {
+/// What the correction (§4.4) makes of each candidate, by sheet row.
+std::vector<Correction_report> corrections_of(Hex_mesh& mesh, const Sheets_info& s) {
+  std::vector<Correction_report> out(s.sheets.size());
+  if (!s.error.empty() || s.candidates == 0) return out;
+  const Base_complex_info b = analyze_base_complex(mesh);
+  for (std::size_t i = 0; i < s.sheets.size(); ++i)
+    if (s.sheets[i].candidate) out[i] = correct_candidate(mesh, b.block_lattices, s.sheets[i].edge).report;
+  return out;
+}
+
+Json sheets_json(const std::string& path, const Sheets_info& s, const std::vector<Correction_report>& c) {
   Json j;
   j["file"] = path;
   j["hexes"] = s.hexes;
@@ -229,11 +240,20 @@ Json sheets_json(const std::string& path, const Sheets_info& s) {
   j["alpha"] = s.alpha;
   j["candidates"] = s.candidates;
   Json rows = Json::array();
-  for (const auto& r : s.sheets)
+  for (std::size_t i = 0; i < s.sheets.size(); ++i) {
+    const Sheet_row& r = s.sheets[i];
     rows.push_back({{"candidate", r.candidate}, {"reason", r.reason}, {"blocks", r.blocks},
                     {"b_edges", r.b_edges}, {"A", r.area}, {"T", r.width}, {"N", r.outside},
                     {"W", r.weight}, {"orientable", r.orientable},
                     {"self_intersecting", r.self_intersecting}});
+    if (!r.candidate) continue;
+    const Correction_report& x = c[i];
+    rows.back()["correction"] = {
+        {"problem", x.problem},
+        {"configurations", {{"original", x.original}, {"diagonal", x.diagonal}, {"trigonal", x.trigonal}}},
+        {"forced_corners", x.forced_corners}, {"diagonal_edges", x.diagonal_edges},
+        {"surface_quads", x.surface_quads}, {"blocks_after", x.blocks_after}};
+  }
   j["sheets"] = rows;
   if (!s.error.empty()) j["error"] = s.error;
   Json times;
@@ -242,7 +262,8 @@ Json sheets_json(const std::string& path, const Sheets_info& s) {
   return j;
 }
 
-void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s) {
+void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s,
+                  const std::vector<Correction_report>& c) {
   o << path << ": " << s.sheets.size() << " base-complex sheets, " << s.candidates
     << " candidates (alpha " << s.alpha << ", " << s.components << " components)\n";
   if (!s.error.empty()) o << "  no sheets: " << s.error << "\n";
@@ -252,7 +273,13 @@ void print_sheets(std::ostream& o, const std::string& path, const Sheets_info& s
     char line[160];
     std::snprintf(line, sizeof line, "  %4zu  %6zu  %7zu  %5zu  %4zu  %4zu  %8.0f  ", i + 1, r.blocks,
                   r.b_edges, r.area, r.width, r.outside, r.weight);
-    o << line << (r.candidate ? "candidate" : "not a candidate: " + r.reason) << "\n";
+    o << line << (r.candidate ? "candidate" : "not a candidate: " + r.reason);
+    if (r.candidate)
+      o << (c[i].problem.empty() ? "; correction: " + std::to_string(c[i].original) + " original, " +
+                                       std::to_string(c[i].diagonal) + " diagonal, " + std::to_string(c[i].trigonal) +
+                                       " trigonal patches, F' " + std::to_string(c[i].surface_quads) + " quads"
+                                 : "; correction refused: " + c[i].problem);
+    o << "\n";
   }
 }
 
@@ -570,6 +597,7 @@ constexpr double max_generated_hexes = 1e8;
 double generated_hexes(const std::string& kind, const std::vector<int>& n) {
   const double a = n[0], b = n[1], c = n[2];
   if (kind == "pillow-pair") return 2 * (2 * a + 3) * (a + 2) * (b + c + 2);
+  if (kind == "slab") return a * b * (c + 3);
   return a * b * c;
 }
 
@@ -700,9 +728,10 @@ int main(int argc, char** argv) {
   auto* gen = app.add_subcommand("generate", "write a generated mesh of known structure");
   gen->add_option("KIND", kind,
                   "grid NX NY NZ | column N S LAYERS | torus N S SEGMENTS | pillow-pair W H OFFSET "
-                  "(two pillowed boxes OFFSET layers apart: a misaligned pair)")
+                  "(two pillowed boxes OFFSET layers apart: a misaligned pair) | slab NX LAYERS OFFSET (two edge "
+                  "rotations OFFSET layers apart: offset 3-5 pairs the correction removes)")
       ->required()
-      ->check(CLI::IsMember({"grid", "column", "torus", "pillow-pair"}));
+      ->check(CLI::IsMember({"grid", "column", "torus", "pillow-pair", "slab"}));
   gen->add_option("SIZES", sizes, "three sizes")->required()->expected(3);
   gen->add_option("-o,--output", out, "output mesh (.mesh or .vtk)")->required();
   add_force(gen);
@@ -796,6 +825,7 @@ int main(int argc, char** argv) {
       const Hex_mesh m = kind == "grid"     ? generate::grid(sizes[0], sizes[1], sizes[2])
                          : kind == "column" ? generate::singular_column(sizes[0], sizes[1], sizes[2])
                          : kind == "torus"  ? generate::singular_torus(sizes[0], sizes[1], sizes[2])
+                         : kind == "slab"   ? generate::rotated_edge_slab(sizes[0], sizes[2] + 3, sizes[1], sizes[2])
                                             : generate::offset_pillow_pair(sizes[0], sizes[1], sizes[2]);
       io::write_mesh(out, m);
       std::cout << "wrote " << out << ": " << m.points.size() << " vertices, " << m.hexes.size() << " hexes\n";
@@ -901,7 +931,9 @@ int main(int argc, char** argv) {
     }
     if (*sheets) {
       const Sheets_info si = analyze_sheets(l.mesh, alpha, announce);
-      return report(json, sheets_json(in, si), [&](std::ostream& o) { print_sheets(o, in, si); },
+      announce("correction of each candidate");
+      const std::vector<Correction_report> corrections = corrections_of(l.mesh, si);
+      return report(json, sheets_json(in, si, corrections), [&](std::ostream& o) { print_sheets(o, in, si, corrections); },
                     si.error.empty() ? "" : in + ": no base-complex: " + si.error);
     }
     if (*base) {

@@ -41,7 +41,7 @@ struct Correction_removal_options {
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
   Correction_options correction;
   bool keep_meshes = false;      ///< keep the mesh after each removal (report.meshes)
-  std::function<void(std::size_t removal, std::size_t components)> progress;  ///< after each removal
+  std::function<void(const struct Correction_step&)> progress;  ///< after each removal
 };
 
 /// One removal kept.
