@@ -26,14 +26,12 @@
 (*  Base_complex::hex_block     -> [block_of_hex : nat -> nat]               *)
 (*  H dart in index form        -> [dart_index h s] = 24 h + s, s < 24       *)
 (*    (Base_complex::h_beta3,                                                *)
-(*    Index_view::of, ::hex)                                                 *)
+(*    index_of, Hex_index_view::hex)                                         *)
 (*  block of an H dart          -> [block_of_dart block_of_hex d]            *)
 (*                                = block_of_hex (d / 24)                    *)
-(*  B dart of a block           -> [3 c + f]: corner c < 8 of the block       *)
-(*    hexahedron                  hexahedron, local frame f < 3 at it (the   *)
-(*                                three darts leaving a corner).  This is    *)
-(*                                the model's numbering; the C++ numbers the *)
-(*                                same 24 darts by slot s = 4 face + i.      *)
+(*  B dart of a block           -> [slot_dart f i] = 4 f + i: position i < 4 *)
+(*    hexahedron (Dart_data::slot)  of the beta1 cycle of quad f < 6, the    *)
+(*                                C++ numbering (cmap/local_hex.h).          *)
 (*  invariant B4 of             -> [flood_partition], [darts_in_one_block]   *)
 (*    check_base_complex                                                     *)
 (*  check_validity V4 on bc.map -> [block_darts_bijection]                   *)
@@ -277,24 +275,26 @@ Qed.
 
 (* The block map B has one combinatorial hexahedron per block, whatever its *)
 (* size a x b x c: its darts do not depend on the grid of hexes inside.     *)
-Definition corner_frame_dart (c f : nat) : nat := 3 * c + f.
+(* The C++ numbering of the 24 darts of a hexahedron (cmap/local_hex.h):
+   slot 4 f + i is position i of the beta1 cycle of quad f. *)
+Definition slot_dart (f i : nat) : nat := 4 * f + i.
 
 Theorem block_darts_bijection :
-  (forall c f, c < 8 -> f < 3 ->
-     corner_frame_dart c f < 24 /\
-     corner_frame_dart c f / 3 = c /\ corner_frame_dart c f mod 3 = f) /\
+  (forall f i, f < 6 -> i < 4 ->
+     slot_dart f i < 24 /\
+     slot_dart f i / 4 = f /\ slot_dart f i mod 4 = i) /\
   (forall d, d < 24 ->
-     d / 3 < 8 /\ d mod 3 < 3 /\ corner_frame_dart (d / 3) (d mod 3) = d) /\
-  (forall c f c' f', c < 8 -> f < 3 -> c' < 8 -> f' < 3 ->
-     corner_frame_dart c f = corner_frame_dart c' f' -> c = c' /\ f = f').
+     d / 4 < 6 /\ d mod 4 < 4 /\ slot_dart (d / 4) (d mod 4) = d) /\
+  (forall f i f' i', f < 6 -> i < 4 -> f' < 6 -> i' < 4 ->
+     slot_dart f i = slot_dart f' i' -> f = f' /\ i = i').
 Proof.
-  destruct (div_mod_bijection 3 8 ltac:(lia)) as (Hto & Hof).
-  unfold corner_frame_dart.
+  destruct (div_mod_bijection 4 6 ltac:(lia)) as (Hto & Hof).
+  unfold slot_dart.
   split; [|split].
-  - intros c f Hc Hf. exact (Hto c f Hc Hf).
+  - intros f i Hf Hi. exact (Hto f i Hf Hi).
   - intros d Hd. exact (Hof d Hd).
-  - intros c f c' f' Hc Hf Hc' Hf' E.
-    destruct (Hto c f Hc Hf) as (_ & Hq & Hr).
-    destruct (Hto c' f' Hc' Hf') as (_ & Hq' & Hr').
+  - intros f i f' i' Hf Hi Hf' Hi' E.
+    destruct (Hto f i Hf Hi) as (_ & Hq & Hr).
+    destruct (Hto f' i' Hf' Hi') as (_ & Hq' & Hr').
     rewrite E in Hq, Hr. split; [rewrite <- Hq; exact Hq'|rewrite <- Hr; exact Hr'].
 Qed.

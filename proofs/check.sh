@@ -3,10 +3,13 @@
 #
 #  1. every .v file in proofs/ must be listed in _CoqProject (dependency order);
 #  2. no .v file may contain a proof hole keyword (whole-word grep, comments
-#     included);
+#     included): Admitted, admit, Axiom, Parameter, ..., and the section
+#     hypotheses Variable, Hypothesis, Context;
 #  3. coqc must accept every file, in the _CoqProject order;
 #  4. Print Assumptions on every Theorem/Lemma/Corollary must report
-#     "Closed under the global context" (nothing assumed beyond Coq's kernel).
+#     "Closed under the global context" (nothing assumed beyond Coq's kernel);
+#  5. check_names.py: every name README.md puts in backticks exists in the
+#     C++ code or the .v files.
 #
 # All build products (.vo .vos .vok .glob .aux .lia.cache) go to a temporary
 # directory that is removed on exit; proofs/ is left untouched.
@@ -17,7 +20,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here" || exit 1
 COQC="${COQC:-coqc}"
 LIB=Hexcmap
-HOLES='Admitted|admit|Admit|Axiom|Axioms|Conjecture|Parameter|Parameters|Abort'
+HOLES='Admitted|admit|Admit|Axiom|Axioms|Conjecture|Parameter|Parameters|Abort|Variable|Variables|Hypothesis|Hypotheses|Context'
 
 fail() { echo "proofs: FAIL: $*" >&2; exit 1; }
 
@@ -78,6 +81,10 @@ if [ "$closed" -ne "$n_results" ]; then
   fail "only $closed of $n_results results are closed under the global context"
 fi
 echo "proofs: $n_results results closed under the global context"
+
+# The mapping table of README.md names only what exists.
+command -v python3 >/dev/null 2>&1 || fail "python3 not found (needed by check_names.py)"
+python3 "$here/check_names.py" || fail "README.md names something that does not exist"
 
 echo "proofs: ${#files[@]} files checked, 0 holes"
 exit 0

@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   gmsh
-  coq
+  coq ocaml-nox ocaml-findlib
   clang libclang-rt-14-dev
   libjs-three chromium python3
 )

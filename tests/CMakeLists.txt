@@ -32,6 +32,9 @@ target_include_directories(test_cmap PRIVATE support)
 target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)
 
+# The Coq model of sheet collapse run against the code (proofs/).
+add_subdirectory(proofs)
+
 # RapidCheck properties on generated meshes.
 add_executable(test_properties properties/test_hex_map_properties.cpp
   properties/test_base_complex_properties.cpp

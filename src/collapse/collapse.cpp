@@ -256,6 +256,13 @@ Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet) {
   return finish(map, snap, std::move(reason), vertices);
 }
 
+std::string collapse_sheet_unchecked(Hex_map& map, const Sheet& sheet) {
+  const std::string refused = collapse_refusal(map, sheet);
+  if (!refused.empty()) return refused;
+  take_snapshot(map);  // the vertex flags that contract_sheet's placement reads
+  return contract_sheet(map, sheet);
+}
+
 namespace {
 
 /// The columns of a base-complex sheet of width T: the chains of T

@@ -67,6 +67,16 @@ int placement_rank(std::uint32_t flags);
 ///       and `reason` says which check failed.
 Collapse_report collapse_sheet(Hex_map& map, const Sheet& sheet);
 
+/// The dart surgery of collapse_sheet alone, for the differential test
+/// against the Coq model (tests/proofs, proofs/Sheet_collapse.v): the
+/// refusal (collapse_refusal), the contractions (midpoint merges) and the
+/// renumbering, but no postcondition and no rollback, so the map is left as
+/// CGAL's contract_cell<1>, <2>, <3> leave it.  Returns "" when the
+/// contractions ran, else the refusal or the failed contraction (the map is
+/// then unchanged after a refusal, broken after a failed contraction).
+/// Not for use outside tests: collapse_sheet is the operation.
+std::string collapse_sheet_unchecked(Hex_map& map, const Sheet& sheet);
+
 /// Removes a base-complex sheet of width T by collapsing the T hex sheets it
 /// is made of (the sheets of the T hex edges of one of its B-edges), one
 /// after the other, each checked.  If any one fails, the map is rebuilt as
