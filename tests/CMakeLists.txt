@@ -53,7 +53,8 @@ target_link_libraries(test_reparam PRIVATE hexcmap::hexcmap Eigen3::Eigen rapidc
 gtest_discover_tests(test_reparam DISCOVERY_TIMEOUT 60)
 
 # The published meshes (skipped unless HEXCMAP_DATASETS is set).
-add_executable(test_datasets datasets/test_li2012.cpp datasets/test_li2012_remesh.cpp datasets/test_hexalab_archive.cpp)
+add_executable(test_datasets datasets/test_li2012.cpp datasets/test_li2012_remesh.cpp datasets/test_li2012_correction.cpp datasets/test_hexalab_archive.cpp)
+target_include_directories(test_datasets PRIVATE support)
 target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_datasets DISCOVERY_TIMEOUT 60)
 
@@ -106,4 +107,5 @@ gtest_discover_tests(test_graph DISCOVERY_TIMEOUT 60)
 # The candidate correction (§4.4) on generated meshes.
 add_executable(test_correction correction/test_correction.cpp)
 target_link_libraries(test_correction PRIVATE hexcmap_correction hexcmap_report hexcmap_generate hexcmap_io hexcmap_geometry hexcmap_quality rapidcheck rapidcheck_gtest GTest::gtest_main hexcmap_warnings)
+target_include_directories(test_correction PRIVATE support)
 gtest_discover_tests(test_correction DISCOVERY_TIMEOUT 60)

@@ -633,17 +633,32 @@ class Correction {
   }
 
   /// No T-junction of blocks: where three or more block faces meet at a
-  /// mesh edge (or the edge is irregular), every quad around it is a face.
+  /// mesh edge (or the edge is irregular), every quad around it is a face;
+  /// and each B-edge of B' is all of one edge type.
   std::string check_partition(const std::vector<std::uint32_t>& block_of_hex) const {
     std::unordered_map<std::uint64_t, std::array<int, 2>> faces_at_edge;  // face quads, interior non-face quads
     for (const auto& [k, q] : adjacency_.quads) {
       const bool face = q.hexes[1] == none || block_of_hex[q.hexes[0]] != block_of_hex[q.hexes[1]];
       for (int i = 0; i < 4; ++i) ++faces_at_edge[edge_key(q.cycle[i], q.cycle[(i + 1) % 4])][face ? 0 : 1];
     }
-    for (const auto& [edge, n] : faces_at_edge)
-      if ((n[0] >= 3 || adjacency_.irregular(edge)) && n[1] > 0)
+    std::unordered_map<std::uint32_t, std::vector<std::uint64_t>> b_edges_at;
+    for (const auto& [edge, n] : faces_at_edge) {
+      if (!(n[0] >= 3 || adjacency_.irregular(edge))) continue;
+      if (n[1] > 0)
         return "B' has a T-junction of blocks at mesh edge " + std::to_string(edge >> 32) + "-" +
                std::to_string(edge & 0xffffffffu);
+      b_edges_at[static_cast<std::uint32_t>(edge >> 32)].push_back(edge);
+      b_edges_at[static_cast<std::uint32_t>(edge & 0xffffffffu)].push_back(edge);
+    }
+    // Along a B-edge (through vertices of two B-edge edges) the mesh edges
+    // are of one type: else a singular curve of B' would run on past its
+    // node along a regular chain (the base-complex's B5).
+    const auto type = [&](std::uint64_t e) {
+      return std::pair{adjacency_.edge_hexes.at(e), adjacency_.boundary_edges.count(e) > 0};
+    };
+    for (const auto& [v, edges] : b_edges_at)
+      if (edges.size() == 2 && type(edges[0]) != type(edges[1]))
+        return "a B-edge of B' would be part singular, part regular (at vertex " + std::to_string(v) + ")";
     return {};
   }
 
@@ -667,6 +682,41 @@ class Correction {
 };
 
 }  // namespace
+
+std::vector<std::array<std::uint32_t, 2>> irregular_edges(const Hex_mesh& mesh) {
+  const Mesh_adjacency adjacency(mesh);
+  std::vector<std::array<std::uint32_t, 2>> out;
+  for (const auto& [edge, n] : adjacency.edge_hexes)
+    if (adjacency.irregular(edge)) out.push_back({static_cast<std::uint32_t>(edge >> 32), static_cast<std::uint32_t>(edge & 0xffffffffu)});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double snap_singular_curves(Hex_mesh& mesh, const Hex_mesh& reference) {
+  const auto segments = irregular_edges(reference);
+  std::vector<std::uint32_t> vertices;
+  for (const auto& e : irregular_edges(mesh)) vertices.insert(vertices.end(), e.begin(), e.end());
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  double largest = 0;
+  for (const std::uint32_t v : vertices) {
+    const Point3 p = mesh.points[v];
+    Point3 best = p;
+    double best_d = HUGE_VAL;
+    for (const auto& s : segments) {
+      const Point3& a = reference.points[s[0]];
+      const Point3 ab = sub(reference.points[s[1]], a), ap = sub(p, a);
+      const double t = std::clamp(dot(ap, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+      const Point3 q{a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]};
+      const double d = squared_distance(p, q);
+      if (d < best_d) best_d = d, best = q;
+    }
+    if (best_d == HUGE_VAL) continue;
+    largest = std::max(largest, std::sqrt(best_d));
+    mesh.points[v] = best;
+  }
+  return largest;
+}
 
 Correction_result correct_candidate(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks,
                                     std::array<std::uint32_t, 2> candidate_edge, const Correction_options& options) {

@@ -1,6 +1,7 @@
 #include "hexcmap/correction/remove.h"
 
 #include <chrono>
+#include <optional>
 #include <utility>
 
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -35,11 +36,13 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   const auto start = std::chrono::steady_clock::now();
   Correction_removal_report report;
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
+  const Hex_mesh input = mesh;  // whose singular curves every mesh of the loop is put back on
   Base_complex_info info = analyze_base_complex(mesh);
   const std::string signature = info.singularity_signature;
   report.components_before = report.components_after = info.components;
   bool first = true;
   std::size_t refined_for = 0;  // the removal for which the mesh was refined
+  std::optional<Hex_mesh> unrefined;  // the mesh before a refinement no removal has followed yet
   while (report.steps.size() < options.max_removals) {
     const Sheets_info sheets = analyze_sheets(mesh, options.alpha);
     if (first) report.candidates_at_start = sheets.candidates, first = false;
@@ -57,6 +60,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       std::string problem = resample(mesh, Block_partition{c.block_of_hex, {}}, target, 1, next);
       Base_complex_info next_info;
       if (problem.empty()) {
+        snap_singular_curves(next, input);
         next_info = analyze_base_complex(next);
         if (!next_info.valid) problem = "the re-parameterized mesh's base-complex is not valid: " + next_info.validity;
         else if (next_info.singularity_signature != signature) problem = "the re-parameterized mesh's singularity signature differs";
@@ -76,6 +80,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
                               q.inverted, q.min, std::move(c.report)});
       if (options.keep_meshes) report.meshes.push_back(mesh);
       report.components_after = info.components;
+      unrefined.reset();
       if (options.progress) options.progress(report.steps.back());
       kept = true;
       break;
@@ -86,6 +91,8 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       refined_for = removal;
       Hex_mesh refined;
       if (resample(mesh, info.block_lattices, target, 2, refined).empty()) {
+        snap_singular_curves(refined, input);
+        if (!unrefined) unrefined = mesh;
         Base_complex_info refined_info = analyze_base_complex(refined);
         if (refined_info.valid && refined_info.singularity_signature == signature &&
             refined_info.components == info.components) {
@@ -100,6 +107,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
     break;
   }
   if (report.stopped.empty()) report.stopped = "the limit of removals was reached";
+  if (unrefined) mesh = std::move(*unrefined);  // a refinement serves a removal only
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "hexcmap/correction/remove.h"
+#include "singular_drift.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -23,52 +24,6 @@
 
 namespace hexcmap {
 namespace {
-
-/// The irregular edges of a mesh as segments (vertex pairs).
-std::vector<std::array<std::uint32_t, 2>> irregular_edges(const Hex_mesh& m) {
-  std::unordered_map<std::uint64_t, int> around;
-  std::map<std::array<std::uint32_t, 4>, int> quads;
-  const auto key = [](const Hex_vertices& h, const std::array<int, 4>& f) {
-    std::array<std::uint32_t, 4> k{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  for (const Hex_vertices& h : m.hexes) {
-    for (const auto& e : hex_edges) ++around[edge_key(h[e[0]], h[e[1]])];
-    for (const auto& f : hex_faces_outward) ++quads[key(h, f)];
-  }
-  std::set<std::uint64_t> boundary;
-  for (const Hex_vertices& h : m.hexes)
-    for (const auto& f : hex_faces_outward)
-      if (quads[key(h, f)] == 1)
-        for (int i = 0; i < 4; ++i) boundary.insert(edge_key(h[f[i]], h[f[(i + 1) % 4]]));
-  std::vector<std::array<std::uint32_t, 2>> out;
-  for (const auto& [e, n] : around)
-    if (n != (boundary.count(e) ? 2 : 4))
-      out.push_back({static_cast<std::uint32_t>(e >> 32), static_cast<std::uint32_t>(e & 0xffffffffu)});
-  return out;
-}
-
-double segment_distance(const Point3& p, const Point3& a, const Point3& b) {
-  const Point3 ab = sub(b, a), ap = sub(p, a);
-  const double t = std::clamp(dot(ap, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
-  return distance(p, Point3{a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]});
-}
-
-/// The largest distance from a vertex of an irregular edge of `out` to the
-/// irregular edges of `in`.
-double singular_curve_drift(const Hex_mesh& in, const Hex_mesh& out) {
-  const auto segments = irregular_edges(in);
-  double worst = 0;
-  for (const auto& e : irregular_edges(out))
-    for (const std::uint32_t v : e) {
-      double best = HUGE_VAL;
-      for (const auto& s : segments)
-        best = std::min(best, segment_distance(out.points[v], in.points[s[0]], in.points[s[1]]));
-      worst = std::max(worst, best);
-    }
-  return worst;
-}
 
 TEST(Correction, CorrectsTheOffsetRotationsByDiagonalPatches) {
   Hex_mesh m = generate::rotated_edge_slab(10, 8, 3, 5);
@@ -133,6 +88,21 @@ TEST(Correction, AOneHexThickSheetIsRefinedThenCorrected) {
   EXPECT_EQ(analyze_base_complex(m).singularity_signature, b.singularity_signature);
   EXPECT_NEAR(static_cast<double>(m.hexes.size()), static_cast<double>(input.hexes.size()), 0.1 * input.hexes.size());
   EXPECT_LT(singular_curve_drift(input, m), 1e-9 * 12);
+}
+
+TEST(CorrectionRemoval, ReachesTheAlignedPillowPairAfterRefining) {
+  // The pair's slabs are one hex thick at first; refined, both are
+  // corrected and the mesh is the aligned pair's 57 components (the
+  // collapse's count, generators.h).
+  Hex_mesh m = generate::offset_pillow_pair(2, 4, 1);
+  const Hex_mesh input = m;
+  const std::string signature = analyze_base_complex(m).singularity_signature;
+  const Correction_removal_report r = remove_by_correction(m);
+  EXPECT_EQ(r.components_before, 95u);
+  EXPECT_EQ(r.components_after, 57u);
+  EXPECT_GE(r.refinements, 1u);
+  EXPECT_EQ(analyze_base_complex(m).singularity_signature, signature);
+  EXPECT_LT(singular_curve_drift(input, m), 1e-9 * 10);
 }
 
 TEST(CorrectionRemoval, StopsAtTheLimitAndKeepsTheInputWithoutCandidates) {

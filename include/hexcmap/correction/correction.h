@@ -59,7 +59,9 @@
 //    its left face, the others the block across its right face; blocks
 //    outside the candidate keep their hexes; block ids are renumbered in
 //    order.  Checked: every mesh edge where three or more block faces meet
-//    has a block face in every quad around it (no T-junction of blocks); the
+//    has a block face in every quad around it (no T-junction of blocks), and
+//    the mesh edges along each B-edge of B' are of one type (a singular
+//    curve does not run on along a regular chain); the
 //    re-parameterization checks that each block of B' is a topological cube.
 #pragma once
 
@@ -106,6 +108,16 @@ struct Correction_result {
   std::vector<std::uint32_t> block_of_hex;  ///< B'; empty when refused
   Correction_report report;
 };
+
+/// The irregular edges of a mesh (interior valence != 4, boundary valence
+/// != 2) as vertex pairs: its singular curves' edges.
+std::vector<std::array<std::uint32_t, 2>> irregular_edges(const Hex_mesh& mesh);
+
+/// Moves every vertex of an irregular edge of `mesh` to the nearest point
+/// of the irregular edges of `reference` (the segments of its singular
+/// curves): a mesh sampled along chords of an earlier sampling of the
+/// reference's curves is put back on them.  Returns the largest move.
+double snap_singular_curves(Hex_mesh& mesh, const Hex_mesh& reference);
 
 /// Corrects the candidate whose parallel class holds the mesh edge
 /// `candidate_edge` (two vertex ids; report/sheets_info.h's Sheet_row::edge).

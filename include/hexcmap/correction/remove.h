@@ -18,9 +18,10 @@
 //     the candidate is skipped with the reason and the mesh is unchanged.
 // The loop ends after max_removals removals, or when no candidate passes.
 // Every mesh of the loop has target_hexes hexes (re-parameterization
-// discretizes to it), and the singular curves of each lie on those of the
-// one before (B-edges are sampled by arc length along their input chains),
-// hence on the input's.
+// discretizes to it).  B-edges are sampled by arc length along the chains
+// of the mesh before, so the singular curves of each mesh lie on the
+// chords of the one before; each is then put back on the input's
+// (snap_singular_curves), so that they do not drift over the removals.
 #pragma once
 
 #include <cstddef>
@@ -74,7 +75,8 @@ struct Correction_removal_report {
 
 /// \pre mesh builds into a valid hex mesh
 /// \post mesh is the input, or the last re-parameterized mesh whose checks
-///       passed (its base-complex has report.components_after components)
+///       passed (its base-complex has report.components_after components);
+///       a refinement that no removal followed is undone
 Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options = {});
 
 }  // namespace hexcmap

@@ -1,0 +1,78 @@
+// align --removal correction on the published meshes of Li et al. 2012
+// (skipped unless HEXCMAP_DATASETS is set): the components the README's
+// correction table gives, with the quality bars of the re-parameterization.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "hexcmap/align/align.h"
+#include "hexcmap/io/read_mesh.h"
+#include "singular_drift.h"
+
+namespace hexcmap {
+namespace {
+
+struct Case {
+  const char* file;
+  std::size_t components_at_most;  ///< 0: no removal (the output is the input)
+};
+
+class Li2012Correction : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Li2012Correction, ReachesTheTableWithAValidGeometry) {
+  const char* dir = std::getenv("HEXCMAP_DATASETS");
+  if (!dir) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
+  const Hex_mesh input =
+      io::read_mesh(std::string(dir) + "/2012 - All-Hex Meshing using Singularity-Restricted Field/" + GetParam().file);
+  Align_options o;
+  o.removal = Align_removal::correction;
+  Hex_mesh out;
+  const Align_report r = align(input, out, o);
+  EXPECT_TRUE(r.singularity_preserved);
+  EXPECT_TRUE(r.components_confirmed);
+  if (GetParam().components_at_most == 0) {  // nothing corrected: the input, unrefined
+    EXPECT_EQ(r.components_after, r.components_before);
+    EXPECT_EQ(out.hexes, input.hexes);
+    return;
+  }
+  EXPECT_LE(r.components_after, GetParam().components_at_most);
+  EXPECT_EQ(r.sj_after.inverted, 0u);
+  EXPECT_GE(r.sj_after.min, 0.25);
+  EXPECT_LE(r.hausdorff_ratio, 0.01);
+  EXPECT_LE(std::abs(static_cast<double>(out.hexes.size()) - input.hexes.size()), 0.1 * input.hexes.size());
+}
+
+// As sampled (no geometry step), the singular curves have not moved: every
+// vertex of an irregular edge lies on an irregular edge of the input.
+TEST_P(Li2012Correction, AsSampledTheSingularCurvesStayOnTheInputs) {
+  const char* dir = std::getenv("HEXCMAP_DATASETS");
+  if (!dir) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
+  const Hex_mesh input =
+      io::read_mesh(std::string(dir) + "/2012 - All-Hex Meshing using Singularity-Restricted Field/" + GetParam().file);
+  Align_options o;
+  o.removal = Align_removal::correction;
+  o.optimize = false;
+  Hex_mesh out;
+  const Align_report r = align(input, out, o);
+  EXPECT_TRUE(r.singularity_preserved);
+  std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Point3& p : input.points)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double drift = singular_curve_drift(input, out);
+  RecordProperty("drift_over_diagonal", std::to_string(drift / diagonal));
+  EXPECT_LE(drift, 1e-9 * diagonal);
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, Li2012Correction,
+                         ::testing::Values(Case{"fandisk/fandisk.mesh", 30}, Case{"bone/bone.mesh", 48},
+                                           Case{"rod/rod.mesh", 0}, Case{"hanger/hanger.mesh", 41},
+                                           Case{"joint/joint.mesh", 63}, Case{"sculpture/sculpture-A.mesh", 21}));
+
+}  // namespace
+}  // namespace hexcmap
