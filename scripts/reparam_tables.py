@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Prints the README's re-parameterization tables (markdown) from hexcmap's JSON.
+"""Prints the README's re-parameterization and correction tables (markdown)
+from hexcmap's JSON.
 
-Runs `hexcmap remesh --json` and `hexcmap align --json` on the meshes of
-Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and keeps each JSON in
---cache (a run whose JSON is there already is not run again):
+Runs `hexcmap remesh --json` and `hexcmap align --json` (both removals) on
+the meshes of Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and
+keeps each JSON in --cache (a run whose JSON is there already is not run
+again); --only remesh|align|correction prints one table:
 
   scripts/reparam_tables.py --hexcmap build/hexcmap --cache /tmp/reparam-json
 """
@@ -17,6 +19,7 @@ LI2012 = "2012 - All-Hex Meshing using Singularity-Restricted Field"
 REMESH = ["bone", "double torus", "ellipsoid", "fandisk", "fertility", "hanger", "impeller", "joint",
           "rockerarm", "rod", "sculpture", "sculpture/sculpture-B.mesh"]
 ALIGN = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
+CORRECTION = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture"]
 
 
 def mesh_file(datasets, name):
@@ -48,10 +51,20 @@ def main():
     p.add_argument("--hexcmap", default="build/hexcmap")
     p.add_argument("--datasets", default=os.environ.get("HEXCMAP_DATASETS"))
     p.add_argument("--cache", required=True)
+    p.add_argument("--only", choices=["remesh", "align", "correction"])
     args = p.parse_args()
     if not args.datasets:
         sys.exit("set HEXCMAP_DATASETS or give --datasets")
     os.makedirs(args.cache, exist_ok=True)
+    if args.only in (None, "remesh"):
+        remesh_table(args)
+    if args.only in (None, "align"):
+        align_table(args)
+    if args.only in (None, "correction"):
+        correction_table(args)
+
+
+def remesh_table(args):
     print("| mesh | hexes | sheet groups | SJ min input / sampled / final | SJ mean input / final | inverted | Hausdorff | structure | folds | seconds (param + sampling) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in REMESH:
@@ -65,6 +78,9 @@ def main():
               f"{r['folded_tets_mean_value']} tets, {r['clamped_points']} clamped | {j['seconds']:.1f} "
               f"({r['seconds']['parameterization'] + r['seconds']['sampling']:.2f}) |")
     print()
+
+
+def align_table(args):
     print("| mesh | components | geometry kept | hexes (collapse → re-param.) | SJ min/mean collapse | SJ min/mean re-param. | Hausdorff collapse / re-param. | inverted | seconds (re-param.) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in ALIGN:
@@ -75,6 +91,27 @@ def main():
               f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {c['hausdorff_ratio']:.4f} / "
               f"{j['hausdorff_ratio']:.4f} | {j['inverted_after']} | {j['seconds']:.0f} "
               f"({j['stage_seconds']['reparameterization']:.1f}) |")
+    print()
+
+
+def correction_table(args):
+    print("| mesh | removal | components | removed (skipped) | patches original / diagonal / trigonal | hexes | SJ min / mean | Hausdorff | inverted | seconds | stopped |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in CORRECTION:
+        for removal in ("collapse", "correction"):
+            key = ("align-" if removal == "collapse" else "align-correction-") + name.replace(" ", "_")
+            j = run(args, args.cache, key, ["align", mesh_file(args.datasets, name), "--removal", removal])
+            c = j.get("correction")
+            patches = "-"
+            skipped = ""
+            if c:
+                steps = c["steps"][: j["candidates_removed"]]
+                patches = " / ".join(str(sum(s["configurations"][t] for s in steps)) for t in ("original", "diagonal", "trigonal"))
+                skipped = f" ({len(c['skipped'])})"
+            print(f"| {name} | {removal} | {j['components_before']} → {j['components_after']} | "
+                  f"{j['candidates_removed']}{skipped} | {patches} | {j['hexes_before']} → {j['hexes_after']} | "
+                  f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {j['hausdorff_ratio']:.4f} | "
+                  f"{j['inverted_after']} | {j['seconds']:.0f} | {j['stopped']} |")
 
 
 if __name__ == "__main__":

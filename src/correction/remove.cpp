@@ -4,6 +4,9 @@
 #include <optional>
 #include <utility>
 
+#include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/smooth.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
 #include "hexcmap/report/base_complex_info.h"
@@ -26,6 +29,19 @@ std::string resample(const Hex_mesh& mesh, const Blocks& blocks, std::size_t tar
   }
   if (r.folded_tets > 0) return std::to_string(r.folded_tets) + " parameter-space tets folded";
   return {};
+}
+
+/// Guarded smoothing (geometry/smooth.h) of the vertices inside the volume
+/// and off the singular curves; the boundary and the curves stay.
+void relax(Hex_mesh& mesh) {
+  Boundary_features fixed;
+  fixed.role.assign(mesh.points.size(), Vertex_role::interior);
+  for (const auto& e : irregular_edges(mesh)) fixed.role[e[0]] = fixed.role[e[1]] = Vertex_role::corner;
+  for (const auto& q : boundary_quads(mesh))
+    for (const std::uint32_t v : q) fixed.role[v] = Vertex_role::corner;
+  const Boundary_surface surface(mesh);
+  const Feature_curves curves(mesh, fixed);
+  smooth(mesh, surface, curves, fixed.role);
 }
 
 bool thin(const std::string& problem) { return problem.find("one hex thick") != std::string::npos; }
@@ -61,6 +77,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       Base_complex_info next_info;
       if (problem.empty()) {
         snap_singular_curves(next, input);
+        relax(next);
         next_info = analyze_base_complex(next);
         if (!next_info.valid) problem = "the re-parameterized mesh's base-complex is not valid: " + next_info.validity;
         else if (next_info.singularity_signature != signature) problem = "the re-parameterized mesh's singularity signature differs";
