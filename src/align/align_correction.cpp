@@ -28,6 +28,8 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
   r.candidates_at_start = c.candidates_at_start;
   r.components_before = c.components_before;
   r.seconds_removals = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The removals kept and their mesh; the quality is the caller's (the
+  // remesh measured it already, the mesh as sampled is measured here).
   const auto take = [&](std::size_t removals, Hex_mesh m) {
     r.candidates_removed = removals;
     r.components_after = removals ? c.steps[removals - 1].components_after : c.components_before;
@@ -38,12 +40,15 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
     }
     r.hexes_after_removals = m.hexes.size();
     output = std::move(m);
+  };
+  const auto measure = [&] {
     r.sj_after = summarize_quality(output);
-    r.hausdorff_ratio = removals ? hausdorff_ratio(output, arrays) : 0.0;
+    r.hausdorff_ratio = r.candidates_removed ? hausdorff_ratio(output, arrays) : 0.0;
   };
   r.stopped = c.stopped;
   if (!o.optimize || c.steps.empty()) {
     take(c.steps.size(), std::move(mesh));
+    measure();
     return;
   }
   // The geometry: the mesh after the last removal remeshed against the
@@ -59,7 +64,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
   std::size_t removals = c.steps.size();
   for (; removals >= 1; --removals) {
     if (o.stage) o.stage("geometry after " + std::to_string(removals) + " removals (remesh against the input)");
-    Hex_mesh sampled = c.meshes[removals - 1], remeshed;
+    Hex_mesh sampled = std::move(c.meshes[removals - 1]), remeshed;
     const Remesh_report rr = remesh(sampled, remeshed, ro);
     std::string why = rr.problem;
     if (why.empty() && rr.sj_after.inverted > 0) why = std::to_string(rr.sj_after.inverted) + " hexes left inverted";
@@ -75,7 +80,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
     }
     if (backed_off.empty()) backed_off = why;
   }
-  if (removals == 0) take(0, arrays);
+  if (removals == 0) take(0, arrays), measure();
   if (removals < c.steps.size())
     r.stopped += "; backed off from " + std::to_string(c.steps.size()) + " to " + std::to_string(removals) +
                  " removals (after " + std::to_string(c.steps.size()) + ": " + backed_off + ")";

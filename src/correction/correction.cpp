@@ -180,10 +180,9 @@ class Correction {
 
   /// Left ends of the class B-edges consistent over the middle blocks.
   std::string orient() {
-    std::map<int, std::vector<std::size_t>> blocks_of_edge;
     for (std::size_t i = 0; i < middle_.size(); ++i)
-      for (const int e : middle_[i].edge) blocks_of_edge[e].push_back(i);
-    report_.parallel_edges = blocks_of_edge.size();
+      for (const int e : middle_[i].edge) blocks_of_edge_[e].push_back(i);
+    report_.parallel_edges = blocks_of_edge_.size();
     std::vector<int> state(middle_.size(), -1);
     const int T = static_cast<int>(report_.width);
     const auto left_vertex = [&](std::size_t i, int c) {
@@ -204,7 +203,7 @@ class Correction {
           const std::uint32_t lv = left_vertex(i, c);
           const auto [it, fresh] = left_end_.try_emplace(e, lv);
           if (!fresh && it->second != lv) return "the sheet has no consistent left and right (non-orientable)";
-          for (const std::size_t j : blocks_of_edge[e]) {
+          for (const std::size_t j : blocks_of_edge_[e]) {
             if (state[j] >= 0) continue;
             state[j] = 0;
             middle_[j].flip = false;
@@ -317,21 +316,18 @@ class Correction {
     report_.forced_corners = end_.size();
     for (const Middle_block& m : middle_)
       if (twisted(m)) return "Condition 2: block " + std::to_string(m.block) + " is forced into the twisted configuration";
-    std::map<int, std::vector<std::size_t>> blocks_of_edge;
-    for (std::size_t i = 0; i < middle_.size(); ++i)
-      for (const int e : middle_[i].edge) blocks_of_edge[e].push_back(i);
     std::vector<int> free;
     for (const auto& [e, left] : left_end_)
       if (!end_.count(e)) free.push_back(e);
     if (free.size() <= exact_choice_limit) {
-      if (!choose_best(free, blocks_of_edge)) return "Condition 2: every choice of the free corners twists a block";
+      if (!choose_best(free)) return "Condition 2: every choice of the free corners twists a block";
     }
     // Too many free corners to try them all: one at a time, the one with
     // the most decided block neighbours first.
     while (end_.size() < left_end_.size()) {
       int best = -1, best_decided = -1;
       std::array<int, 2> best_votes{};
-      for (const auto& [e, blocks] : blocks_of_edge) {
+      for (const auto& [e, blocks] : blocks_of_edge_) {
         if (end_.count(e)) continue;
         std::array<int, 2> votes{};
         for (const std::size_t i : blocks)
@@ -344,7 +340,7 @@ class Correction {
       std::array<int, 2> thin{};
       for (const int end : {0, 1}) {
         end_[best] = end;
-        for (const std::size_t i : blocks_of_edge[best]) thin[end] += thin_diagonal_sides(middle_[i]);
+        for (const std::size_t i : blocks_of_edge_.at(best)) thin[end] += thin_diagonal_sides(middle_[i]);
       }
       end_.erase(best);
       const int preferred = thin[0] != thin[1]                 ? thin[1] < thin[0]
@@ -354,7 +350,7 @@ class Correction {
       for (const int end : {preferred, 1 - preferred}) {
         end_[best] = end;
         bool ok = true;
-        for (const std::size_t i : blocks_of_edge[best]) ok = ok && !twisted(middle_[i]);
+        for (const std::size_t i : blocks_of_edge_.at(best)) ok = ok && !twisted(middle_[i]);
         if (ok) {
           placed = true;
           break;
@@ -395,7 +391,7 @@ class Correction {
 
   /// Chooses the free corners of least cost() with no block twisted (the
   /// first such choice, trying the left end first); false if none.
-  bool choose_best(const std::vector<int>& free, const std::map<int, std::vector<std::size_t>>& blocks_of_edge) {
+  bool choose_best(const std::vector<int>& free) {
     std::optional<std::array<int, 2>> best;
     std::vector<int> choice(free.size()), best_choice;
     const std::function<void(std::size_t)> search = [&](std::size_t i) {
@@ -407,7 +403,7 @@ class Correction {
       for (const int end : {0, 1}) {
         end_[free[i]] = choice[i] = end;
         bool twist = false;
-        for (const std::size_t b : blocks_of_edge.at(free[i])) twist = twist || twisted(middle_[b]);
+        for (const std::size_t b : blocks_of_edge_.at(free[i])) twist = twist || twisted(middle_[b]);
         if (!twist) search(i + 1);
       }
       end_.erase(free[i]);
@@ -481,6 +477,7 @@ class Correction {
           if (h1 != h2) {
             std::optional<std::vector<int>> path;
             if (S >= 2 && T >= 2) path = diagonal(S, T, h1, h2, at);
+            if (!path && (S < 2 || T < 2)) report_.needs_refining = true;
             if (!path)
               return S < 2 || T < 2 ? "a side face of block " + std::to_string(m.block) + " is one hex thick (" +
                                           std::to_string(S) + " x " + std::to_string(T) + " quads): it needs refining"
@@ -580,9 +577,11 @@ class Correction {
                                               std::tuple{q == Q - 1, 2, P - 1 - p}, std::tuple{p == 0, 3, Q - 1 - q}}) {
             if (!at_side) continue;
             const int v = sides_[4 * i + s][r];
-            if (beside && *beside != v)
+            if (beside && *beside != v) {
+              report_.needs_refining = true;
               return "a column of block " + std::to_string(m.block) + " lies beside two sides that cut it at " +
                      "different heights: the block is one hex thick across them and needs refining";
+            }
             beside = v;
           }
           if (beside) h = *beside;
@@ -674,6 +673,7 @@ class Correction {
   std::unordered_map<std::uint64_t, int> segment_edge_;          ///< mesh edge -> B-edge
   std::vector<int> parent_;
   std::vector<Middle_block> middle_;
+  std::map<int, std::vector<std::size_t>> blocks_of_edge_;  ///< class B-edge -> the middle blocks holding it
   std::map<int, std::uint32_t> left_end_;  ///< class B-edge -> its left end vertex
   std::map<int, int> end_;                 ///< class B-edge -> 0 (left) or 1 (right)
   std::unordered_set<std::uint32_t> singular_vertices_;

@@ -44,8 +44,6 @@ void relax(Hex_mesh& mesh) {
   smooth(mesh, surface, curves, fixed.role);
 }
 
-bool thin(const std::string& problem) { return problem.find("one hex thick") != std::string::npos; }
-
 }  // namespace
 
 Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options) {
@@ -68,7 +66,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       if (!row.candidate) continue;
       Correction_result c = correct_candidate(mesh, info.block_lattices, row.edge, options.correction);
       if (!c.report.problem.empty()) {
-        refine = refine || thin(c.report.problem);
+        refine = refine || c.report.needs_refining;
         report.skipped.push_back({removal, row.weight, c.report.problem});
         continue;
       }

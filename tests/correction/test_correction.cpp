@@ -7,11 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 #include <set>
 #include <string>
-#include <unordered_map>
 
 #include "hexcmap/correction/remove.h"
 #include "singular_drift.h"

@@ -3,13 +3,12 @@
 // correction table gives, with the quality bars of the re-parameterization.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "hexcmap/align/align.h"
+#include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/io/read_mesh.h"
 #include "singular_drift.h"
 
@@ -22,17 +21,27 @@ struct Case {
   double sj_min_at_least;          ///< the quality bar met (README, Limits: Sculpture-A's)
 };
 
-class Li2012Correction : public ::testing::TestWithParam<Case> {};
+class Li2012Correction : public ::testing::TestWithParam<Case> {
+ protected:
+  /// The case's mesh, aligned by correction: false (and the test skipped)
+  /// without HEXCMAP_DATASETS.
+  bool align_case(bool optimize, Hex_mesh& input, Hex_mesh& out, Align_report& r) {
+    const char* dir = std::getenv("HEXCMAP_DATASETS");
+    if (!dir) return false;
+    input = io::read_mesh(std::string(dir) + "/2012 - All-Hex Meshing using Singularity-Restricted Field/" +
+                          GetParam().file);
+    Align_options o;
+    o.removal = Align_removal::correction;
+    o.optimize = optimize;
+    r = align(input, out, o);
+    return true;
+  }
+};
 
 TEST_P(Li2012Correction, ReachesTheTableWithAValidGeometry) {
-  const char* dir = std::getenv("HEXCMAP_DATASETS");
-  if (!dir) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
-  const Hex_mesh input =
-      io::read_mesh(std::string(dir) + "/2012 - All-Hex Meshing using Singularity-Restricted Field/" + GetParam().file);
-  Align_options o;
-  o.removal = Align_removal::correction;
-  Hex_mesh out;
-  const Align_report r = align(input, out, o);
+  Hex_mesh input, out;
+  Align_report r;
+  if (!align_case(true, input, out, r)) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
   EXPECT_TRUE(r.singularity_preserved);
   EXPECT_TRUE(r.components_confirmed);
   if (GetParam().components_at_most == 0) {  // nothing corrected: the input, unrefined
@@ -50,21 +59,11 @@ TEST_P(Li2012Correction, ReachesTheTableWithAValidGeometry) {
 // As sampled (no geometry step), the singular curves have not moved: every
 // vertex of an irregular edge lies on an irregular edge of the input.
 TEST_P(Li2012Correction, AsSampledTheSingularCurvesStayOnTheInputs) {
-  const char* dir = std::getenv("HEXCMAP_DATASETS");
-  if (!dir) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
-  const Hex_mesh input =
-      io::read_mesh(std::string(dir) + "/2012 - All-Hex Meshing using Singularity-Restricted Field/" + GetParam().file);
-  Align_options o;
-  o.removal = Align_removal::correction;
-  o.optimize = false;
-  Hex_mesh out;
-  const Align_report r = align(input, out, o);
+  Hex_mesh input, out;
+  Align_report r;
+  if (!align_case(false, input, out, r)) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
   EXPECT_TRUE(r.singularity_preserved);
-  std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (const Point3& p : input.points)
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double diagonal = Boundary_surface(input).diagonal();  // every point is within the boundary's box
   const double drift = singular_curve_drift(input, out);
   RecordProperty("drift_over_diagonal", std::to_string(drift / diagonal));
   EXPECT_LE(drift, 1e-9 * diagonal);

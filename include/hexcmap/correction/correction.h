@@ -102,6 +102,9 @@ struct Correction_report {
   std::size_t blocks_before = 0, blocks_after = 0;
   std::vector<Component_patch> patches;           ///< by middle block
   std::string problem;                            ///< "" or why it was refused
+  /// Refused because a block is one hex thick where its patch must cut it
+  /// (Fig. 13): inserting layers may let the correction through.
+  bool needs_refining = false;
 };
 
 struct Correction_result {
