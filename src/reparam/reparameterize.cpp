@@ -17,6 +17,8 @@
 
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/reparam/mean_value.h"
+#include "hexcmap/reparam/volume_map.h"
+#include "param_cells.h"
 
 namespace hexcmap {
 namespace {
@@ -24,10 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-using Param2 = std::array<double, 2>;
-using Param3 = std::array<double, 3>;
-using Sparse = Eigen::SparseMatrix<double>;
-using Triplets = std::vector<Eigen::Triplet<double>>;
+using namespace param_cells;
 
 /// A block's view of a B-edge: which one, and whether it runs the other way.
 struct Edge_view {
@@ -70,113 +69,6 @@ std::array<int, 3> lattice_coords(int normal, int side_value, int p_axis, int p,
   return c;
 }
 
-/// Uniform buckets over the unit square or cube, each listing the cells
-/// whose parameter-space bounding box meets it.
-template <int D>
-class Buckets {
- public:
-  Buckets(std::size_t cells, const std::function<std::array<std::array<double, D>, 2>(std::size_t)>& box) {
-    r_ = std::max(1, static_cast<int>(std::lround(std::pow(static_cast<double>(cells) / 2.0, 1.0 / D))));
-    std::size_t total = 1;
-    for (int d = 0; d < D; ++d) total *= r_;
-    lists_.resize(total);
-    for (std::size_t c = 0; c < cells; ++c) {
-      const auto b = box(c);
-      std::array<int, D> lo{}, hi{};
-      for (int d = 0; d < D; ++d) lo[d] = slot(b[0][d]), hi[d] = slot(b[1][d]);
-      std::array<int, D> at = lo;
-      while (true) {
-        lists_[flat(at)].push_back(static_cast<std::uint32_t>(c));
-        int d = 0;
-        while (d < D && ++at[d] > hi[d]) at[d] = lo[d], ++d;
-        if (d == D) break;
-      }
-    }
-  }
-  const std::vector<std::uint32_t>& at(const std::array<double, D>& x) const {
-    std::array<int, D> s{};
-    for (int d = 0; d < D; ++d) s[d] = slot(x[d]);
-    return lists_[flat(s)];
-  }
-
- private:
-  int slot(double x) const { return std::clamp(static_cast<int>(std::floor(x * r_)), 0, r_ - 1); }
-  std::size_t flat(const std::array<int, D>& s) const {
-    std::size_t f = 0;
-    for (int d = D - 1; d >= 0; --d) f = f * r_ + s[d];
-    return f;
-  }
-  int r_ = 1;
-  std::vector<std::vector<std::uint32_t>> lists_;
-};
-
-/// Barycentric coordinates of x in the simplex `p` (D + 1 points of
-/// dimension D); false when the simplex is degenerate.
-template <int D>
-bool barycentric(const std::array<std::array<double, D>, D + 1>& p, const std::array<double, D>& x,
-                 std::array<double, D + 1>& l) {
-  Eigen::Matrix<double, D, D> m;
-  Eigen::Matrix<double, D, 1> r;
-  for (int d = 0; d < D; ++d) {
-    for (int c = 0; c < D; ++c) m(d, c) = p[c + 1][d] - p[0][d];
-    r(d) = x[d] - p[0][d];
-  }
-  const double det = m.determinant();
-  if (!(std::abs(det) > 1e-300)) return false;
-  const Eigen::Matrix<double, D, 1> s = m.partialPivLu().solve(r);
-  l[0] = 1;
-  for (int d = 0; d < D; ++d) l[d + 1] = s(d), l[0] -= s(d);
-  return true;
-}
-
-/// Locates x among simplices (parameter points `param`, physical points
-/// `phys` per simplex, as index lists into them) and interpolates; counts
-/// a clamped point.
-template <int D>
-struct Locator {
-  const std::vector<std::array<double, D>>& param;
-  const std::vector<std::array<std::uint32_t, D + 1>>& cells;
-  Buckets<D> buckets;
-  Locator(const std::vector<std::array<double, D>>& pr, const std::vector<std::array<std::uint32_t, D + 1>>& c)
-      : param(pr), cells(c), buckets(c.size(), [&](std::size_t i) {
-          std::array<std::array<double, D>, 2> b;
-          b[0] = b[1] = pr[c[i][0]];
-          for (const std::uint32_t v : c[i])
-            for (int d = 0; d < D; ++d) b[0][d] = std::min(b[0][d], pr[v][d]), b[1][d] = std::max(b[1][d], pr[v][d]);
-          return b;
-        }) {}
-
-  /// Best cell for x and its (clamped) barycentric coordinates; `clamped`
-  /// says whether x lay outside every cell looked at.
-  std::pair<std::uint32_t, std::array<double, D + 1>> locate(const std::array<double, D>& x, bool& clamped) const {
-    double best = -std::numeric_limits<double>::infinity();
-    std::uint32_t best_cell = 0;
-    std::array<double, D + 1> best_l{};
-    const auto try_cells = [&](auto&& ids) {
-      for (const std::uint32_t c : ids) {
-        std::array<std::array<double, D>, D + 1> p;
-        for (int k = 0; k <= D; ++k) p[k] = param[cells[c][k]];
-        std::array<double, D + 1> l;
-        if (!barycentric<D>(p, x, l)) continue;
-        const double worst = *std::min_element(l.begin(), l.end());
-        if (worst > best) best = worst, best_cell = c, best_l = l;
-      }
-    };
-    try_cells(buckets.at(x));
-    if (best < -1e-9) {
-      std::vector<std::uint32_t> all(cells.size());
-      std::iota(all.begin(), all.end(), 0u);
-      try_cells(all);
-    }
-    clamped = best < -1e-9;
-    if (clamped) {
-      double sum = 0;
-      for (double& v : best_l) sum += (v = std::max(v, 0.0));
-      for (double& v : best_l) v = sum > 0 ? v / sum : 1.0 / (D + 1);
-    }
-    return {best_cell, best_l};
-  }
-};
 
 /// The mean value weights of `center` over `ring`, or uniform ones if they
 /// cannot be computed (a degenerate star).
@@ -246,159 +138,6 @@ int cube_edge(int axis, const std::array<int, 3>& at) {
   return 4 * axis + at[o[0]] + 2 * at[o[1]];
 }
 
-/// Mean value weights (Ju et al.) of an interior vertex over the link of
-/// its hexes: `points` its link vertices, `quads` the link's quads (indices
-/// into points, outward), each cut into 4 triangles at its centroid whose
-/// weight goes to the quad's corners; uniform when they cannot be computed.
-std::vector<double> link_weights(const Point3& center, const std::vector<Point3>& link_points,
-                                 const std::vector<std::array<std::uint32_t, 4>>& quads) {
-  const std::size_t n = link_points.size();
-  std::vector<Point3> points = link_points;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  for (const auto& q : quads) {
-    Point3 c{0, 0, 0};
-    for (const std::uint32_t v : q)
-      for (int d = 0; d < 3; ++d) c[d] += points[v][d] / 4;
-    const auto ci = static_cast<std::uint32_t>(points.size());
-    points.push_back(c);
-    for (int m = 0; m < 4; ++m) triangles.push_back({ci, q[m], q[(m + 1) % 4]});
-  }
-  std::vector<double> w(n, 0.0);
-  try {
-    const std::vector<double> all = mean_value_weights_3d(center, points, triangles);
-    for (std::size_t v = 0; v < n; ++v) w[v] = all[v];
-    for (std::size_t q = 0; q < quads.size(); ++q)
-      for (const std::uint32_t v : quads[q]) w[v] += all[n + q] / 4;
-  } catch (const std::domain_error&) {
-    std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(n));
-  }
-  return w;
-}
-
-/// Union-find over 0..n-1.
-struct Union_find {
-  std::vector<std::uint32_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
-
-/// The free vertices (fixed[v] == 0) numbered 0..n-1 in order; -1 for the fixed ones.
-std::vector<int> number_unknowns(const std::vector<char>& fixed, int& n) {
-  std::vector<int> unknown(fixed.size(), -1);
-  n = 0;
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-    if (!fixed[v]) unknown[v] = n++;
-  return unknown;
-}
-
-/// Where each of the values 0..n-1 stands in `items` (W values each): the
-/// positions item * W + slot of value v are at[start[v] .. start[v + 1]).
-template <std::size_t W>
-struct Incidences {
-  std::vector<std::uint32_t> start, at;
-  Incidences(std::size_t n, const std::vector<std::array<std::uint32_t, W>>& items) : start(n + 1, 0) {
-    for (const auto& item : items)
-      for (const std::uint32_t v : item) ++start[v + 1];
-    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    at.resize(start[n]);
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < items.size(); ++i)
-      for (std::size_t m = 0; m < W; ++m) at[fill[items[i][m]]++] = static_cast<std::uint32_t>(i * W + m);
-  }
-};
-
-/// Solves x_r - sum_c W_rc x_c = b_r (unknowns r, c), columns of x at once.
-Eigen::MatrixXd solve_system(const Sparse& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess) {
-  if (a.rows() == 0) return Eigen::MatrixXd(0, b.cols());
-  if (a.rows() > 2000) {
-    Eigen::BiCGSTAB<Sparse> it;  // Jacobi-preconditioned: an incomplete LU costs more than the solve on 3D stencils
-    it.setTolerance(1e-11);
-    it.compute(a);
-    if (it.info() == Eigen::Success) {
-      Eigen::MatrixXd x(b.rows(), b.cols());
-      bool ok = true;
-      for (int c = 0; c < b.cols() && ok; ++c) {
-        x.col(c) = it.solveWithGuess(b.col(c), guess.col(c));
-        ok = it.info() == Eigen::Success;
-      }
-      if (ok) return x;
-    }
-  }
-  Eigen::SparseLU<Sparse> lu;
-  lu.compute(a);
-  return lu.solve(b);
-}
-
-/// The 24 tets of a hex around its face and cell centroids, over 15 local
-/// points: corners 0..7 (dx + 2 dy + 4 dz), the centroid of face (axis a,
-/// side s) at 8 + 2 a + s, the cell centroid at 14; and the sign of each
-/// tet's volume in lattice coordinates.
-struct Hex_split {
-  std::array<std::array<int, 4>, 24> tets{};
-  std::array<std::array<int, 4>, 6> face_corners{};  ///< cyclic, per face 2 a + s
-  std::array<double, 24> sign{};
-  Hex_split() {
-    std::array<Param3, 15> at{};
-    for (int c = 0; c < 8; ++c) at[c] = {double(c & 1), double(c >> 1 & 1), double(c >> 2)};
-    at[14] = {0.5, 0.5, 0.5};
-    int t = 0;
-    for (int a = 0; a < 3; ++a)
-      for (int side = 0; side < 2; ++side) {
-        const int b = (a + 1) % 3, c = (a + 2) % 3, f = 2 * a + side;
-        const int cyc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-        for (int m = 0; m < 4; ++m) face_corners[f][m] = side << a | cyc[m][0] << b | cyc[m][1] << c;
-        at[8 + f] = {0.5, 0.5, 0.5};
-        at[8 + f][a] = side;
-        for (int m = 0; m < 4; ++m) {
-          tets[t] = {face_corners[f][m], face_corners[f][(m + 1) % 4], 8 + f, 14};
-          const auto& q = tets[t];
-          const Param3 d1 = sub(at[q[1]], at[q[0]]), d2 = sub(at[q[2]], at[q[0]]), d3 = sub(at[q[3]], at[q[0]]);
-          sign[t++] = dot(d1, cross(d2, d3)) > 0 ? 1.0 : -1.0;
-        }
-      }
-  }
-};
-const Hex_split& hex_split() {
-  static const Hex_split k;
-  return k;
-}
-
-/// A block's or face's cells in parameter space: points (the lattice's
-/// first, then the centroids) with their parameters and positions.
-template <int D>
-struct Cells {
-  std::vector<std::array<double, D>> param;
-  std::vector<Point3> position;
-  std::vector<std::array<std::uint32_t, D + 1>> cells;
-  std::vector<double> sign;  ///< of each cell's volume in lattice coordinates
-  std::uint32_t add(const std::array<double, D>& u, const Point3& p) {
-    param.push_back(u);
-    position.push_back(p);
-    return static_cast<std::uint32_t>(param.size() - 1);
-  }
-  /// The centroid of points `ids`, added.
-  template <std::size_t N>
-  std::uint32_t centroid(const std::array<std::uint32_t, N>& ids) {
-    std::array<double, D> u{};
-    Point3 p{0, 0, 0};
-    for (const std::uint32_t i : ids)
-      for (int d = 0; d < D; ++d) u[d] += param[i][d] / N;
-    for (const std::uint32_t i : ids)
-      for (int d = 0; d < 3; ++d) p[d] += position[i][d] / N;
-    return add(u, p);
-  }
-};
-
-double volume(const Param3& a, const Param3& b, const Param3& c, const Param3& d) {
-  return dot(sub(b, a), cross(sub(c, a), sub(d, a)));
-}
-double area(const Param2& a, const Param2& b, const Param2& c) {
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-}
 
 class Reparameterization {
  public:
@@ -957,101 +696,26 @@ class Reparameterization {
     report_.folded_tets += count_folds(b);
   }
 
-  /// Solves the block's interior: each vertex the 3D mean value combination
-  /// over the link of its hexes, or the uniform one of its edge neighbours.
+  /// The block as a region of its own vertices.
+  Hex_region region(std::size_t b) const {
+    const Block& k = blocks_[b];
+    Hex_region r;
+    r.position.reserve(k.vertex.size());
+    for (const std::uint32_t v : k.vertex) r.position.push_back(mesh_.points[v]);
+    r.corners = k.corners;
+    return r;
+  }
+
+  /// Solves the block's interior (volume_map.h), from the cube's centre.
   void solve_block(std::size_t b, bool mean_value) {
     const Block& k = blocks_[b];
     std::vector<Param3>& u = block_params_[b];
-    const std::size_t nv = k.vertex.size();
-    int n = 0;
-    const std::vector<int> unknown = number_unknowns(k.boundary, n);
-    // The hexes around each vertex, as hex * 8 + its lattice corner there.
-    const Incidences<8> star(nv, k.corners);
-    Triplets tr;
-    tr.reserve(static_cast<std::size_t>(n) * (mean_value ? 27 : 7));
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3), guess = Eigen::MatrixXd::Constant(n, 3, 0.5);
-    std::vector<std::uint32_t> slot(nv, none), nb;
-    std::vector<Point3> points;
-    std::vector<std::array<std::uint32_t, 4>> quads;
-    std::vector<double> w;
-    const auto neighbour = [&](std::uint32_t v) {
-      if (slot[v] == none) slot[v] = static_cast<std::uint32_t>(nb.size()), nb.push_back(v), points.push_back(mesh_.points[k.vertex[v]]);
-      return slot[v];
-    };
-    for (std::uint32_t v = 0; v < nv; ++v) {
-      const int r = unknown[v];
-      if (r < 0) continue;
-      tr.emplace_back(r, r, 1.0);
-      nb.clear(), points.clear(), quads.clear();
-      for (std::uint32_t s = star.start[v]; s < star.start[v + 1]; ++s) {
-        const std::size_t p = star.at[s] / 8;
-        const int c = lattice_corner[star.at[s] % 8];  // its io/hex_mesh.h position
-        if (mean_value) {
-          for (const auto& side : hex_faces_outward) {
-            if (std::find(side.begin(), side.end(), c) != side.end()) continue;
-            std::array<std::uint32_t, 4> q{};
-            for (int m = 0; m < 4; ++m) q[m] = neighbour(k.vtk(p, side[m]));
-            quads.push_back(q);
-          }
-        } else {
-          for (const auto& e : hex_edges)
-            if (e[0] == c || e[1] == c) neighbour(k.vtk(p, e[0] == c ? e[1] : e[0]));
-        }
-      }
-      if (mean_value)
-        w = link_weights(mesh_.points[k.vertex[v]], points, quads);
-      else
-        w.assign(nb.size(), 1.0 / static_cast<double>(nb.size()));
-      for (std::size_t m = 0; m < nb.size(); ++m) {
-        slot[nb[m]] = none;
-        if (unknown[nb[m]] >= 0)
-          tr.emplace_back(r, unknown[nb[m]], -w[m]);
-        else
-          for (int d = 0; d < 3; ++d) rhs(r, d) += w[m] * u[nb[m]][d];
-      }
-    }
-    Sparse a(n, n);
-    a.setFromTriplets(tr.begin(), tr.end());
-    const Eigen::MatrixXd x = solve_system(a, rhs, guess);
-    for (std::size_t v = 0; v < nv; ++v)
-      if (unknown[v] >= 0) u[v] = {x(unknown[v], 0), x(unknown[v], 1), x(unknown[v], 2)};
+    for (std::size_t v = 0; v < k.vertex.size(); ++v)
+      if (!k.boundary[v]) u[v] = {0.5, 0.5, 0.5};
+    solve_region(region(b), k.boundary, u, mean_value ? Region_weights::mean_value : Region_weights::uniform);
   }
 
-  /// The block's parameter-space tets (Hex_split).
-  Cells<3> block_cells(std::size_t b) const {
-    const Block& k = blocks_[b];
-    const std::vector<Param3>& u = block_params_[b];
-    Cells<3> c;
-    for (std::size_t v = 0; v < k.vertex.size(); ++v) c.add(u[v], mesh_.points[k.vertex[v]]);
-    const Hex_split& hs = hex_split();
-    c.cells.reserve(k.hexes.size() * 24);
-    for (const auto& corners : k.corners) {
-      std::array<std::uint32_t, 15> local{};
-      std::copy(corners.begin(), corners.end(), local.begin());
-      for (int f = 0; f < 6; ++f) {
-        std::array<std::uint32_t, 4> q{};
-        for (int m = 0; m < 4; ++m) q[m] = local[hs.face_corners[f][m]];
-        local[8 + f] = c.centroid(q);
-      }
-      local[14] = c.centroid(corners);
-      for (int t = 0; t < 24; ++t) {
-        const auto& tet = hs.tets[t];
-        c.cells.push_back({local[tet[0]], local[tet[1]], local[tet[2]], local[tet[3]]});
-        c.sign.push_back(hs.sign[t]);
-      }
-    }
-    return c;
-  }
-
-  std::size_t count_folds(std::size_t b) const {
-    const Cells<3> c = block_cells(b);
-    std::size_t folded = 0;
-    for (std::size_t t = 0; t < c.cells.size(); ++t) {
-      const auto& q = c.cells[t];
-      folded += !(c.sign[t] * volume(c.param[q[0]], c.param[q[1]], c.param[q[2]], c.param[q[3]]) > 0);
-    }
-    return folded;
-  }
+  std::size_t count_folds(std::size_t b) const { return count_region_folds(region(b), block_params_[b]); }
 
   /// The face's parameter-space triangles: each quad cut into 4 at its centroid.
   Cells<2> face_cells(const B_face& f) const {
@@ -1306,19 +970,15 @@ class Reparameterization {
                 [&](std::size_t at, std::size_t on_face) { o.vertices[at] = face.samples[on_face]; });
     }
     if (o.size[0] >= 2 && o.size[1] >= 2 && o.size[2] >= 2) {
-      const Cells<3> cells = block_cells(b);
-      const Locator<3> locator(cells.param, cells.cells);
+      const Region_sampler sampler(region(b), block_params_[b]);
       for (int k = 1; k < o.size[2]; ++k)
         for (int j = 1; j < o.size[1]; ++j)
           for (int i = 1; i < o.size[0]; ++i) {
             bool clamped = false;
             const Param3 x{static_cast<double>(i) / o.size[0], static_cast<double>(j) / o.size[1],
                            static_cast<double>(k) / o.size[2]};
-            const auto [cell, w] = locator.locate(x, clamped);
+            const Point3 p = sampler.at(x, clamped);
             report_.clamped_points += clamped;
-            Point3 p{0, 0, 0};
-            for (int m = 0; m < 4; ++m)
-              for (int d = 0; d < 3; ++d) p[d] += w[m] * cells.position[cells.cells[cell][m]][d];
             o.vertices[o.index(i, j, k)] = add_point(p, Vertex_role::interior);
           }
     }
