@@ -59,7 +59,8 @@ target_link_libraries(test_datasets PRIVATE hexcmap::hexcmap GTest::gtest_main h
 gtest_discover_tests(test_datasets DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command-line tool.
-add_executable(test_cli cli/test_cli.cpp cli/test_cli_guarantees.cpp cli/test_cli_remesh.cpp cli/test_cli_correction.cpp)
+add_executable(test_cli cli/test_cli.cpp cli/test_cli_guarantees.cpp cli/test_cli_remesh.cpp cli/test_cli_correction.cpp
+               cli/test_cli_table.cpp)
 target_link_libraries(test_cli PRIVATE hexcmap_io hexcmap_generate nlohmann_json::nlohmann_json
                       GTest::gtest_main hexcmap_warnings)
 target_compile_definitions(test_cli PRIVATE HEXCMAP_EXE="$<TARGET_FILE:hexcmap_cli>")

@@ -1,5 +1,5 @@
 // hexcmap -- command-line tool.  Subcommands: info, base-complex, sheets,
-// align, remesh, convert, generate, view.
+// align, remesh, convert, generate, view, table (table.cpp).
 // Exit status: 0 success; 1 bad input (unreadable file, not a manifold hex
 // mesh); 2 usage error (bad arguments, an output path that cannot be written
 // or would overwrite an input), found before any work; 3 internal error (a
@@ -38,6 +38,7 @@
 #include "hexcmap/report/mesh_info.h"
 #include "hexcmap/report/sheets_info.h"
 #include "hexcmap/view/page.h"
+#include "table.h"
 
 namespace {
 
@@ -588,7 +589,7 @@ int check_outputs(const std::vector<std::string>& inputs, const std::vector<std:
   return ok;
 }
 
-const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "remesh", "convert", "generate", "view"};
+const std::vector<std::string> subcommands = {"info", "base-complex", "sheets", "align", "remesh", "convert", "generate", "view", "table"};
 
 /// The most hexes `generate` writes: its arrays and file stay within a few GB.
 constexpr double max_generated_hexes = 1e8;
@@ -746,12 +747,15 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--title", title, "the page's title (default: the file names)");
   add_force(view_cmd);
 
+  tools::Table_command table(app, *align_cmd);  // after align's options: table copies them
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? ok : usage;
   }
+  if (table.chosen()) return table.run();
   rd.limits.max_bytes = rd.max_input_mib << 20;
 
   // Every output is checked before any work.
