@@ -33,6 +33,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB CONFIG REQUIRED)
 
 # Common warnings for the project's own targets.
 add_library(hexcmap_warnings INTERFACE)

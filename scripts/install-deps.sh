@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libtbb-dev
   gmsh
   coq ocaml-nox ocaml-findlib
   clang libclang-rt-14-dev

@@ -5,7 +5,7 @@ from hexcmap's JSON.
 Runs `hexcmap remesh --json` and `hexcmap align --json` (both removals) on
 the meshes of Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and
 keeps each JSON in --cache (a run whose JSON is there already is not run
-again); --only remesh|align|correction prints one table:
+again); --only remesh|align|correction|domains prints one table:
 
   scripts/reparam_tables.py --hexcmap build/hexcmap --cache /tmp/reparam-json
 """
@@ -51,7 +51,7 @@ def main():
     p.add_argument("--hexcmap", default="build/hexcmap")
     p.add_argument("--datasets", default=os.environ.get("HEXCMAP_DATASETS"))
     p.add_argument("--cache", required=True)
-    p.add_argument("--only", choices=["remesh", "align", "correction"])
+    p.add_argument("--only", choices=["remesh", "align", "correction", "domains"])
     args = p.parse_args()
     if not args.datasets:
         sys.exit("set HEXCMAP_DATASETS or give --datasets")
@@ -62,6 +62,8 @@ def main():
         align_table(args)
     if args.only in (None, "correction"):
         correction_table(args)
+    if args.only in (None, "domains"):
+        domains_table(args)
 
 
 def remesh_table(args):
@@ -112,6 +114,26 @@ def correction_table(args):
                   f"{j['candidates_removed']}{skipped} | {patches} | {j['hexes_before']} → {j['hexes_after']} | "
                   f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {j['hausdorff_ratio']:.4f} | "
                   f"{j['inverted_after']} | {j['seconds']:.0f} | {j['stopped']} |")
+
+
+def domains_table(args):
+    """The structure optimization (§5.3) of each remesh and default align run."""
+    print("| mesh | run | edge + face domains | passes | taken / refused (folded, outside, no better) | SJ min before → after | SJ mean before → after | seconds |")
+    print("|---|---|---|---|---|---|---|---|")
+    runs = [(name, "remesh", "remesh-" + name.replace(" ", "_").replace("/", "-"), ["remesh", mesh_file(args.datasets, name)])
+            for name in REMESH]
+    runs += [(name, "align", "align-" + name.replace(" ", "_"), ["align", mesh_file(args.datasets, name)]) for name in ALIGN]
+    for name, kind, key, command in runs:
+        j = run(args, args.cache, key, command)
+        d = j.get("structure_optimization")
+        if d is None:
+            continue
+        f = d["refused"]
+        print(f"| {os.path.basename(name).removesuffix('.mesh')} | {kind} | {d['edge_domains']} + {d['face_domains']} | {d['passes']} | "
+              f"{d['taken']} / {f['folded'] + f['clamped'] + f['no_better']} ({f['folded']}, {f['clamped']}, {f['no_better']}) | "
+              f"{d['sj_before']['min']:.3f} → {d['sj_after']['min']:.3f} | {d['sj_before']['mean']:.4f} → {d['sj_after']['mean']:.4f} | "
+              f"{d['seconds']:.1f} |")
+    print()
 
 
 if __name__ == "__main__":

@@ -52,6 +52,11 @@ target_link_libraries(test_reparam PRIVATE hexcmap::hexcmap Eigen3::Eigen rapidc
                       GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_reparam DISCOVERY_TIMEOUT 60)
 
+# The structure optimization of §5.3 (edge and face domains).
+add_executable(test_optimize optimize/test_domains.cpp)
+target_link_libraries(test_optimize PRIVATE hexcmap::hexcmap rapidcheck rapidcheck_gtest GTest::gtest_main hexcmap_warnings)
+gtest_discover_tests(test_optimize DISCOVERY_TIMEOUT 60)
+
 # The published meshes (skipped unless HEXCMAP_DATASETS is set).
 add_executable(test_datasets datasets/test_li2012.cpp datasets/test_li2012_remesh.cpp datasets/test_li2012_correction.cpp datasets/test_hexalab_archive.cpp)
 target_include_directories(test_datasets PRIVATE support)

@@ -613,6 +613,7 @@ void align_by_collapse(Hex_map& h, const Hex_mesh& input, const Hex_mesh& arrays
     Hex_mesh aligned = output, remeshed;
     const Remesh_report rr = remesh(aligned, remeshed, ro);
     r.reparameterization = rr.reparam;
+    r.structure_optimization = rr.domains;
     std::string refused;
     if (!rr.problem.empty())
       refused = rr.problem;

@@ -74,6 +74,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
       take(removals, std::move(remeshed));
       r.reparameterized = true;
       r.reparameterization = rr.reparam;
+      r.structure_optimization = rr.domains;
       r.sj_after = rr.sj_after;
       r.hausdorff_ratio = rr.hausdorff_ratio;
       break;

@@ -8,6 +8,7 @@
 #include "hexcmap/geometry/features.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
+#include "hexcmap/optimize/domains.h"
 #include "hexcmap/report/base_complex_info.h"
 
 namespace hexcmap {
@@ -143,6 +144,8 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
     stage("geometry");
     const Feature_curves curves(reference, o.reference ? detect_features(reference, o.feature_angle) : features);
     finish_geometry(surface, curves, std::move(result.role), o.hausdorff_target, output);
+    stage("structure optimization");
+    r.domains = optimize_domains(output, result.blocks);
   }
   r.seconds_geometry = seconds_since(tg);
   r.sj_after = summarize_quality(output);

@@ -305,6 +305,17 @@ Json reparameterization_json(const Reparam_report& r) {
           {"seconds", {{"parameterization", r.seconds_parameterization}, {"sampling", r.seconds_sampling}}}};
 }
 
+Json domains_json(const Domain_report& r) {
+  return {{"edge_domains", r.edge_domains},
+          {"face_domains", r.face_domains},
+          {"passes", r.passes},
+          {"taken", r.taken},
+          {"refused", {{"folded", r.folded}, {"clamped", r.clamped}, {"no_better", r.no_better}}},
+          {"sj_before", {{"min", r.before.min}, {"mean", r.before.mean}}},
+          {"sj_after", {{"min", r.after.min}, {"mean", r.after.mean}}},
+          {"seconds", r.seconds}};
+}
+
 Json align_json(const std::string& in, const std::string& out, const Align_options& o, const Align_report& r) {
   Json j;
   j["file"] = in;
@@ -345,8 +356,10 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
                             {"sj", {{"min", r.sj_collapse.min}, {"mean", r.sj_collapse.mean}}},
                             {"inverted", r.sj_collapse.inverted},
                             {"hausdorff_ratio", r.hausdorff_collapse}};
-  if (o.optimize && o.geometry == Align_geometry::reparameterization)
+  if (o.optimize && o.geometry == Align_geometry::reparameterization) {
     j["reparameterization"] = reparameterization_json(r.reparameterization);
+    j["structure_optimization"] = domains_json(r.structure_optimization);
+  }
   j["removal"] = o.removal == Align_removal::correction ? "correction" : "collapse";
   if (o.removal == Align_removal::correction) {
     const Correction_removal_report& c = r.correction;
@@ -446,6 +459,7 @@ Json remesh_json(const std::string& in, const std::string& out, const Remesh_rep
   j["structure_kept"] = r.problem.empty();
   j["problem"] = r.problem;
   j["reparameterization"] = reparameterization_json(r.reparam);
+  j["structure_optimization"] = domains_json(r.domains);
   j["warnings"] = r.warnings;
   j["seconds"] = r.seconds;
   j["stage_seconds"] = {{"geometry", r.seconds_geometry}, {"checks", r.seconds_checks}};
@@ -470,9 +484,16 @@ void print_remesh(std::ostream& o, const std::string& in, const std::string& out
     << " -> " << fixed(r.sj_after.min, 3) << ", mean " << fixed(r.sj_before.mean, 3) << " -> "
     << fixed(r.sj_sampled.mean, 3) << " -> " << fixed(r.sj_after.mean, 3) << ", inverted " << r.sj_after.inverted
     << "\n"
+    << "  structure domains:  " << r.domains.edge_domains << " edge, " << r.domains.face_domains << " face; "
+    << r.domains.passes << " passes, " << r.domains.taken << " re-placements taken, "
+    << r.domains.folded + r.domains.clamped + r.domains.no_better << " refused (" << r.domains.folded << " folded, "
+    << r.domains.clamped << " outside the map, " << r.domains.no_better << " no better); SJ min "
+    << fixed(r.domains.before.min, 3) << " -> " << fixed(r.domains.after.min, 3) << ", mean "
+    << fixed(r.domains.before.mean, 3) << " -> " << fixed(r.domains.after.mean, 3) << "\n"
     << "  Hausdorff ratio:    " << fixed(r.hausdorff_ratio, 5) << "\n"
     << "  seconds:            " << fixed(r.seconds, 2) << " (parameterization " << fixed(p.seconds_parameterization, 2)
-    << ", sampling " << fixed(p.seconds_sampling, 2) << ", geometry " << fixed(r.seconds_geometry, 2)
+    << ", sampling " << fixed(p.seconds_sampling, 2) << ", structure domains " << fixed(r.domains.seconds, 2)
+    << ", geometry " << fixed(r.seconds_geometry, 2)
     << ", checks " << fixed(r.seconds_checks, 2) << ")\n";
 }
 

@@ -69,6 +69,7 @@
 
 #include "hexcmap/correction/remove.h"
 #include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
 
@@ -168,6 +169,7 @@ struct Align_report {
   /// geometry's numbers on the same removals (hexes, quality, Hausdorff).
   bool reparameterized = false;
   Reparam_report reparameterization;
+  Domain_report structure_optimization;  ///< of the re-parameterized mesh (optimize/domains.h)
   std::size_t hexes_collapse = 0;
   Quality_summary sj_collapse;
   double hausdorff_collapse = 0;

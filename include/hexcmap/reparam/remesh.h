@@ -14,7 +14,10 @@
 // (geometry/untangle.h); each then through guarded smoothing and polish
 // (geometry/smooth.h), each stage kept only when it leaves no more hexes
 // inverted and does not lower the scaled Jacobian minimum; coverage repair
-// (cover_reference) where the result misses hausdorff_target.  Then the checks: the
+// (cover_reference) where the result misses hausdorff_target; then the
+// structure optimization of §5.3 (optimize/domains.h: edge and face
+// domains re-sampled, each kept only when its hexes get no worse, so it
+// never undoes what the local steps reached).  Then the checks: the
 // output builds into a valid map, its base-complex has the input's nodes,
 // B-edges, B-faces, components and blocks, and its singularity signature
 // (without lengths) is the input's.
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
 #include "hexcmap/report/mesh_info.h"
@@ -55,6 +59,7 @@ struct Remesh_report {
   Reparam_report reparam;
   std::size_t hexes_before = 0, hexes_after = 0;
   Quality_summary sj_before, sj_sampled, sj_after;
+  Domain_report domains;  ///< the structure optimization (optimize/domains.h), when it ran
   double hausdorff_ratio = 0;  ///< boundary distance / bounding-box diagonal
   Structure_counts structure_before, structure_after;
   /// "" when the output passed the checks; else what differs (then the
