@@ -13,8 +13,9 @@ find_program(HEXCMAP_OCAMLFIND ocamlfind)
 if(HEXCMAP_COQC AND HEXCMAP_OCAMLFIND)
   set(proofs_dir ${PROJECT_SOURCE_DIR}/proofs)
   set(model_dir ${CMAKE_CURRENT_BINARY_DIR}/model)
-  # The model is Sheet_collapse.v alone (standard library only).
-  set(coq_sources ${proofs_dir}/Sheet_collapse.v)
+  # The model is Sheet_collapse.v, with the tally of a sheet of Sheet_euler.v
+  # (and Sheet_criteria.v, which it imports); standard library only.
+  set(coq_sources ${proofs_dir}/Sheet_collapse.v ${proofs_dir}/Sheet_criteria.v ${proofs_dir}/Sheet_euler.v)
   add_custom_command(
     OUTPUT ${model_dir}/diff_collapse
     COMMAND ${CMAKE_COMMAND} -E make_directory ${model_dir}

@@ -10,7 +10,12 @@
    collapse_sheet may roll back for a check the model leaves out (the
    singularity signature, the arrays writing back); those cases are counted.
    A rollback for a check the model's theorems cover (validity, the hex
-   count) is a failure.  Exit 0 when every case agrees, 1 otherwise.
+   count) is a failure.  Also checked on every case the model collapses
+   (proofs/Sheet_euler.v): the cell counts V, E, F after are the ones the
+   tally of the sheet predicts (cells_as_predicted: the untouched cells and
+   the merged classes that keep a dart outside the sheet), and generic_sheet
+   holds exactly when the Euler characteristic is kept; either failing is a
+   mismatch.  Exit 0 when every case agrees, 1 otherwise.
    Usage: diff_collapse cases.txt [--verbose] *)
 
 module M = Sheet_collapse_model
@@ -104,9 +109,9 @@ let isomorphic (a : cmap_arrays) (b : cmap_arrays) : bool =
     !result
   end
 
-(* Euler characteristic V - E + F - C of a compacted map (cells as orbits,
-   as count_cells counts them). *)
-let euler (a : cmap_arrays) : int =
+(* The cell counts V, E, F, C of a compacted map (cells as orbits, as
+   count_cells counts them). *)
+let cells (a : cmap_arrays) : int * int * int * int =
   let n = a.n in
   let b k x = a.b.(k).(x) in
   let b0 x = let rec go y = if b 0 y = x then y else go (b 0 y) in go x in
@@ -132,7 +137,10 @@ let euler (a : cmap_arrays) : int =
   let e = count (fun x -> [ b 1 x; b 2 x ]) in
   let f = count (fun x -> [ b 0 x; b 2 x ]) in
   let c = count (fun x -> [ b 0 x; b 1 x ]) in
-  v - e + f - c
+  (v, e, f, c)
+
+(* Euler characteristic V - E + F - C. *)
+let euler (a : cmap_arrays) : int = let v, e, f, c = cells a in v - e + f - c
 
 let reason_code (s : string) : int =
   let has sub =
@@ -153,6 +161,7 @@ let () =
   let t0 = Sys.time () in
   let total = ref 0 and collapsed = ref 0 and refused = ref 0 and checked_done = ref 0 in
   let rolled_unmodelled = ref 0 and euler_changed = ref 0 and euler_rollbacks = ref 0 in
+  let unpredicted = ref 0 and generic = ref 0 and generic_disagree = ref 0 in
   let rec loop () =
     let line = input_line ic in
     match words line with
@@ -172,13 +181,32 @@ let () =
         let bad msg = incr fail_count; Printf.printf "MISMATCH case %s: %s\n%!" desc msg in
         let model = M.collapse (model_of before) e in
         (match model, r_st, r_after with
-         | M.Collapsed (_, res), "done", Some after ->
+         | M.Collapsed (c, res), "done", Some after ->
              incr collapsed;
              let mine = arrays_of res in
              if not (isomorphic mine after) then
                bad (Printf.sprintf "the model's result (%d darts) is not isomorphic to collapse_sheet_unchecked's (%d darts)" mine.n after.n);
              let chi0 = euler (arrays_of (model_of before)) and chi1 = euler mine in
              if chi0 <> chi1 then incr euler_changed;
+             (* Sheet_euler.v: the cells after are the surviving merged
+                classes (cells_as_predicted), and generic_sheet holds
+                exactly when chi is kept. *)
+             let t = M.sheet_tally (model_of before) c in
+             let v0, e0, f0, _ = cells (arrays_of (model_of before)) and v1, e1, f1, _ = cells mine in
+             let pv = v1 + t.M.t_vnodes = v0 + t.M.t_vsurv
+             and pe = e1 + t.M.t_par + t.M.t_enodes = e0 + t.M.t_esurv
+             and pf = f1 + t.M.t_side + t.M.t_fnodes = f0 + t.M.t_fsurv in
+             if not (pv && pe && pf) then begin
+               incr unpredicted;
+               bad (Printf.sprintf "the cells after are not the surviving merged classes of sheet_tally (V %b, E %b, F %b)" pv pe pf)
+             end;
+             let g = M.generic_sheet (model_of before) c in
+             if g then incr generic;
+             if g <> (chi0 = chi1) then begin
+               incr generic_disagree;
+               bad (Printf.sprintf "generic_sheet is %b but the Euler characteristic %s" g
+                      (if chi0 = chi1 then "is kept" else "changes"))
+             end;
              (match c_st, c_after with
               | "done", Some a ->
                   incr checked_done;
@@ -210,4 +238,7 @@ let () =
   Printf.printf
     "diff_collapse: %d cases, %d collapsed by both (%d also by collapse_sheet, %d rolled back there for a check the model leaves out; Euler characteristic changed in %d, where collapse_sheet rolled back for it in %d), %d refused by both for the same reason; %d mismatches (%.1f s)\n"
     !total !collapsed !checked_done !rolled_unmodelled !euler_changed !euler_rollbacks !refused !fail_count (Sys.time () -. t0);
+  Printf.printf
+    "diff_collapse: Sheet_euler: generic_sheet holds in %d of the %d collapsed cases, disagrees with the Euler characteristic being kept in %d; cells after not as predicted in %d\n"
+    !generic !collapsed !generic_disagree !unpredicted;
   exit (if !fail_count = 0 && !total > 0 then 0 else 1)

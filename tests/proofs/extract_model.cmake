@@ -1,7 +1,8 @@
-# Compiles proofs/Sheet_collapse.v and proofs/Extract_collapse.v in OUT (the
-# second writes sheet_collapse_model.ml and .mli there), then links the
+# Compiles proofs/Sheet_collapse.v, Sheet_criteria.v, Sheet_euler.v and
+# Extract_collapse.v in OUT (the last writes sheet_collapse_model.ml and .mli
+# there), then links the
 # OCaml driver diff_collapse.ml with the extracted model.
-foreach(f Sheet_collapse.v Extract_collapse.v)
+foreach(f Sheet_collapse.v Sheet_criteria.v Sheet_euler.v Extract_collapse.v)
   file(COPY ${PROOFS}/${f} DESTINATION ${OUT})
   execute_process(COMMAND ${COQC} -Q . Hexcmap ${f} WORKING_DIRECTORY ${OUT} RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
