@@ -11,6 +11,7 @@ packages=(
   coq ocaml-nox ocaml-findlib
   clang libclang-rt-14-dev
   libjs-three chromium python3
+  doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -2,16 +2,19 @@
 # The whole test suite, as CI runs it:
 #  1. Release build: unit tests, RapidCheck properties, CLI end-to-end tests,
 #     the self-checking examples (ctest);
-#  2. the Coq proofs (proofs/check.sh);
-#  3. an AddressSanitizer + UBSan build running the same ctest suite (25
+#  2. the API documentation (scripts/doc.sh: Doxygen, any warning an error);
+#  3. the Coq proofs (proofs/check.sh);
+#  4. an AddressSanitizer + UBSan build running the same ctest suite (25
 #     RapidCheck cases per property instead of 100);
-#  4. the libFuzzer targets of the readers for a short time (clang).
+#  5. the libFuzzer targets of the readers for a short time (clang).
 # HEXCMAP_DATASETS, when set, adds the tests on the published meshes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 scripts/build.sh
 (cd build && ctest --output-on-failure -j "$jobs")
+
+scripts/doc.sh
 
 proofs/check.sh
 

@@ -64,27 +64,34 @@ Dart side_dart(Lcc& m, Dart frame, Direction dir);
 /// \pre the quad on that side is not on the boundary (not 3-free)
 Dart neighbour_frame(Lcc& m, Dart frame, Direction dir);
 
+/// A block of B: an a x b x c grid of hexes of H.
 struct Block {
   std::array<int, 3> size{};            ///< hexes along x, y, z of the block frame
   std::array<Dart, 8> corner_frames{};  ///< H frame of the corner hex at block corner i
   std::uint32_t component = 0;          ///< partition class
 };
 
+/// The base-complex B of a mesh H: the partition of H's hexes into
+/// components and blocks, and B as a 3-map of blocks (see the header comment).
 struct Base_complex {
-  /// Per H hex id.
+  ///@{ Per H hex id: its component and its block.
   std::vector<std::uint32_t> hex_component, hex_block;
+  ///@}
   /// Per H quad side 6 hex + face (hex_faces_outward order of the hex's
   /// file frame): 1 = on a separation surface, 2 = boundary, 4 = on a cut.
   std::vector<std::uint8_t> quad_flags;
   std::size_t components = 0;  ///< |B_C|: classes of the partition, before cuts
-  std::size_t cut_surfaces = 0;
+  std::size_t cut_surfaces = 0;  ///< distinct cuts added to periodic components
   std::vector<Block> blocks;   ///< block id = hex id in `map`
   Hex_map map;                 ///< B; vertex attribute points are H's positions
   std::vector<std::uint32_t> node_vertex;  ///< B vertex id -> H vertex id
-  // Cells of B:
+  ///@{ Cells of B: nodes, B-edges and B-faces (blocks: blocks.size()).
   std::size_t nodes = 0, edges = 0, faces = 0;
+  ///@}
+  ///@{ B-edges along a singular curve, and the others.
   std::size_t singular_edges = 0, regular_edges = 0;
-  std::int64_t euler = 0;
+  ///@}
+  std::int64_t euler = 0;  ///< chi(B) = nodes - edges + faces - blocks
   /// Empty when B could be built; else why not (then `map` is empty and only
   /// the partition is meaningful).  H being valid (the precondition), a
   /// failure here is hexcmap's limitation (the cut rule) or bug, never the
@@ -99,6 +106,7 @@ struct Base_complex {
   Base_complex() = default;
   Base_complex(const Base_complex&) = delete;  // B's handles live in `map`
   Base_complex& operator=(const Base_complex&) = delete;
+  /// Empties every member, as a default-constructed Base_complex.
   void clear();
 };
 
@@ -138,7 +146,7 @@ std::vector<Dart> block_hexes(const Base_complex& bc, Hex_map& h, std::uint32_t 
 ///  B6 a B-edge's valence (blocks around it) equals its hex edges' valence
 struct Base_complex_report {
   std::string failed;  ///< "" or "B3 block grid: block 4: ..."
-  bool ok() const { return failed.empty(); }
+  bool ok() const { return failed.empty(); }  ///< whether every invariant holds
 };
 /// chi(H) from its boundary: chi(boundary) / 2 = (boundary vertices -
 /// boundary quads) / 2 (a compact 3-manifold; its boundary a closed quad

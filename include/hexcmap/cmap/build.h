@@ -12,11 +12,12 @@
 
 namespace hexcmap {
 
+/// What build_hex_map and its variants did besides building the map.
 struct Build_report {
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;  ///< repairs made to the input (a mirrored component re-oriented)
   std::size_t reoriented_hexes = 0;  ///< hexes whose order was mirrored back
-  std::size_t boundary_faces = 0;
-  std::size_t interior_faces = 0;
+  std::size_t boundary_faces = 0;  ///< quads on one hex only
+  std::size_t interior_faces = 0;  ///< quads shared by two hexes
 };
 
 /// Checks the combinatorics of `mesh` and builds `map` from it by creating

@@ -25,25 +25,28 @@ inline constexpr Idx no_dart = 0xffffffffu;
 /// beta3 of `h` in index form (no_dart where 3-free).  \pre h built by build_hex_map
 std::vector<Hex_index::Idx> index_beta3(const Hex_map& h);
 
+///@{
 /// The index of a dart, and the dart of an index.
 inline Hex_index::Idx index_of(const Lcc& m, Dart_const d) { return 24 * m.info(d).hex + m.info(d).slot; }
 inline Dart dart_of(Hex_map& h, Hex_index::Idx x) { return dart_at_slot(h.lcc, h.hex_darts[x / 24], x % 24); }
+///@}
 
 /// Walks on an index_beta3 array.
 class Hex_index_view {
  public:
-  using Idx = Hex_index::Idx;
+  using Idx = Hex_index::Idx;  ///< dart index 24 hex + slot
+  /// \pre `beta3` outlives the view (it is not copied).
   explicit Hex_index_view(const std::vector<Idx>& beta3) : twin_(beta3) {}
 
-  static Idx b1(Idx x) { return x - x % 24 + local_hex::next(x % 24); }
-  static Idx b0(Idx x) { return x - x % 24 + 4 * (x % 24 / 4) + (x % 4 + 3) % 4; }
-  static Idx b2(Idx x) { return x - x % 24 + local_hex::beta2[x % 24]; }
-  Idx b3(Idx x) const { return twin_[x]; }
-  bool free3(Idx x) const { return twin_[x] == Hex_index::no_dart; }
-  std::size_t size() const { return twin_.size(); }
+  static Idx b1(Idx x) { return x - x % 24 + local_hex::next(x % 24); }  ///< beta1, inside the hex
+  static Idx b0(Idx x) { return x - x % 24 + 4 * (x % 24 / 4) + (x % 4 + 3) % 4; }  ///< beta0 = beta1^-1
+  static Idx b2(Idx x) { return x - x % 24 + local_hex::beta2[x % 24]; }  ///< beta2, inside the hex
+  Idx b3(Idx x) const { return twin_[x]; }  ///< beta3: Hex_index::no_dart where x is 3-free
+  bool free3(Idx x) const { return twin_[x] == Hex_index::no_dart; }  ///< whether x is 3-free
+  std::size_t size() const { return twin_.size(); }  ///< the number of darts (24 per hex)
   /// Quad side index 6 hex + face of dart x.
   static std::size_t side(Idx x) { return 6 * (x / 24) + x % 24 / 4; }
-  static std::uint32_t hex(Idx x) { return x / 24; }
+  static std::uint32_t hex(Idx x) { return x / 24; }  ///< the hex of dart x
 
   /// beta(x, i, j, ...) applied left to right, as CGAL's beta(d, i, j, ...).
   template <class... I>

@@ -34,17 +34,23 @@ void deallocate_to_huge_pages(void* p, std::size_t bytes) noexcept;
 template <class T>
 class Huge_page_allocator {
  public:
-  using value_type = T;
+  using value_type = T;  ///< the type allocated
   Huge_page_allocator() noexcept = default;
+  /// Rebinding copy: the allocators share one arena and hold no state.
   template <class U>
   Huge_page_allocator(const Huge_page_allocator<U>&) noexcept {}
 
+  /// Room for `n` objects of T: from operator new below the huge-page block
+  /// threshold, from a huge-page region above it.
+  /// \throws std::bad_array_new_length when n * sizeof(T) overflows;
+  ///         std::bad_alloc when the memory cannot be had.
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     if (bytes < detail::huge_page_block_threshold) return static_cast<T*>(::operator new(bytes));
     return static_cast<T*>(detail::allocate_from_huge_pages(bytes));
   }
+  /// \pre `p` came from allocate(n) of some Huge_page_allocator, with this `n`.
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < detail::huge_page_block_threshold)
@@ -52,6 +58,7 @@ class Huge_page_allocator {
     else
       detail::deallocate_to_huge_pages(p, bytes);
   }
+  /// Always true: any instance frees the blocks of any other.
   template <class U>
   bool operator==(const Huge_page_allocator<U>&) const noexcept {
     return true;  // one shared arena: any instance frees any block

@@ -22,8 +22,9 @@ inline constexpr std::array<std::array<int, 4>, 6> inward = [] {
 
 /// Dart slot s = 4 f + i runs from corner origin(s) to corner target(s).
 constexpr int origin(int s) { return inward[s / 4][s % 4]; }
-constexpr int target(int s) { return inward[s / 4][(s % 4 + 1) % 4]; }
-constexpr int next(int s) { return 4 * (s / 4) + (s % 4 + 1) % 4; }  // beta1
+constexpr int target(int s) { return inward[s / 4][(s % 4 + 1) % 4]; }  ///< \see origin
+/// beta1 inside the hex: the next slot around the same quad.
+constexpr int next(int s) { return 4 * (s / 4) + (s % 4 + 1) % 4; }
 
 /// beta2 inside the hex: the slot on the same edge, reversed, in another quad.
 inline constexpr std::array<int, 24> beta2 = [] {

@@ -11,6 +11,7 @@
 
 namespace hexcmap {
 
+/// What split_nonmanifold changed.
 struct Split_report {
   /// The vertices duplicated (ids before the split, increasing): those
   /// whose hexes are not connected across shared quads.
@@ -21,6 +22,7 @@ struct Split_report {
   /// copy_of[i] is the vertex that vertex first_copy + i copies.
   std::vector<std::uint32_t> copy_of;
   std::uint32_t first_copy = 0;  ///< points.size() before the split
+  /// Whether some vertex was duplicated.
   bool changed() const { return !copy_of.empty(); }
   /// "" when nothing was split; else one line for a warning, naming the
   /// first vertices and edges.

@@ -8,9 +8,14 @@
 
 namespace hexcmap {
 
+/// The numbers of cells of a hex mesh, as count_cells finds them.
 struct Cell_counts {
+  ///@{ Cells of each dimension.
   std::size_t vertices = 0, edges = 0, faces = 0, hexes = 0;
-  std::size_t boundary_vertices = 0, boundary_faces = 0;  // boundary edges = 2 x faces
+  ///@}
+  ///@{ Cells on the boundary (boundary edges = 2 x boundary faces).
+  std::size_t boundary_vertices = 0, boundary_faces = 0;
+  ///@}
   /// chi = V - E + F - C of the hex mesh (1 for a ball, 0 for a solid torus).
   std::int64_t euler() const {
     return static_cast<std::int64_t>(vertices) - static_cast<std::int64_t>(edges) +

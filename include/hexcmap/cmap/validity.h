@@ -28,6 +28,8 @@
 
 namespace hexcmap {
 
+/// The clauses V1..V6 that check_validity checks, in the order it checks
+/// them; `none` when all hold.
 enum class Validity_clause {
   none = 0,
   cgal_valid = 1,
@@ -41,10 +43,12 @@ enum class Validity_clause {
 /// "V1 CGAL validity" etc.
 const char* clause_name(Validity_clause c);
 
+/// The result of check_validity: the first clause that fails, and where.
 struct Validity_report {
-  Validity_clause failed = Validity_clause::none;
+  Validity_clause failed = Validity_clause::none;  ///< `none` when every clause holds
   std::string element;  ///< e.g. "hex 12", "vertex 7", "dart of hex 3 slot 5"
   std::string detail;   ///< what is wrong there
+  /// Whether every clause holds.
   bool ok() const { return failed == Validity_clause::none; }
   /// "valid" or "V3 quad faces: hex 12: beta1 cycle of length 5"
   std::string to_string() const;

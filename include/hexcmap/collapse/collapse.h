@@ -31,10 +31,12 @@ Hex_mesh export_hex_mesh(const Hex_map& map);
 /// touches itself); a hex outside the sheet holds both ends of a parallel
 /// edge (it would lose a vertex).
 std::string collapse_refusal(Hex_map& map, const Sheet& sheet);
+/// Whether collapse_refusal(map, sheet) is "".
 inline bool is_collapsible(Hex_map& map, const Sheet& sheet) { return collapse_refusal(map, sheet).empty(); }
 
+/// What a collapse did, or why it did not.
 struct Collapse_report {
-  bool done = false;
+  bool done = false;         ///< the collapse was made and passed its checks
   std::string reason;        ///< why it was refused or rolled back ("" when done)
   bool rebuilt = false;      ///< rolled back by rebuilding: Dart handles into the map are stale
   /// collapse_base_complex_sheet, done: merged onto the height field (the
@@ -44,8 +46,12 @@ struct Collapse_report {
   /// collapse_base_complex_sheet with Merge_placement::stretched, done: the
   /// stretched placement was used (else the height field was).
   bool stretched = false;
+  ///@{ Hexes of the map before and after.
   std::size_t hexes_before = 0, hexes_after = 0;
+  ///@}
+  ///@{ Vertices of the map before and after.
   std::size_t vertices_before = 0, vertices_after = 0;
+  ///@}
 };
 
 /// Where a merged vertex goes: the end of higher rank keeps its position
@@ -116,6 +122,9 @@ std::string collapse_sheet_unchecked(Hex_map& map, const Sheet& sheet);
 /// (`Collapse_report::stretched` says which).
 /// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
 enum class Merge_placement { height_field, stretched };
+/// Removes `bsheet` from `h`, all or nothing, placing the merged surface by
+/// `placement`.  \see Merge_placement for the placements, the checks and the
+/// rollback.  \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
 Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet,
                                             Merge_placement placement = Merge_placement::height_field);
 
@@ -135,16 +144,21 @@ std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, 
 
 /// One step of the greedy loop (§4.1) as recorded by `remove_candidates`.
 struct Removal_step {
+  ///@{ The candidate's width T; the map's hexes and B's components after it.
   std::size_t width = 0, hexes_after = 0, components_after = 0;
-  double weight = 0;
+  ///@}
+  double weight = 0;  ///< the candidate's W
   /// The removed candidate, as before the removal (remove_candidates only;
   /// empty in the steps of search_removals' trace).
   Candidate_key candidate;
 };
 
+/// What remove_candidates or search_removals did.
 struct Removal_trace {
+  ///@{ B's components before and after the loop, and the candidates before it.
   std::size_t components_before = 0, components_after = 0, candidates_at_start = 0;
-  std::vector<Removal_step> steps;
+  ///@}
+  std::vector<Removal_step> steps;  ///< one per removal, in order
   std::string stopped;  ///< why the loop ended
   /// search_removals only: the components the greedy order it also ran
   /// reached (never fewer than components_after).
@@ -161,6 +175,7 @@ struct Removal_trace {
 /// first removal (which renumbers the hexes), as if their collapse had
 /// failed: the caller rejected them (align's geometry check).
 using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
+/// Runs the loop described at Removal_progress on `h`.
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
                                 const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {},
                                 Merge_placement placement = Merge_placement::height_field);
@@ -175,12 +190,14 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
 /// state so far is taken); each costs a rebuild and a base-complex
 /// extraction of the current mesh.
 struct Search_options {
-  std::size_t max_removals = 1000;
-  double alpha = 6.0;
-  std::size_t beam_width = 1;
-  std::size_t max_collapses = 400;
+  std::size_t max_removals = 1000;  ///< the most removals on any path of the search
+  double alpha = 6.0;               ///< of the weights W (Base_complex_sheet)
+  std::size_t beam_width = 1;       ///< states kept at each level
+  std::size_t max_collapses = 400;  ///< budget of trial collapses
   Removal_progress progress;  ///< called with the best child of each level
 };
+/// Runs the search described at Search_options on `h`, leaving the better
+/// of its result and greedy's in `h`.
 Removal_trace search_removals(Hex_map& h, const Search_options& options);
 
 }  // namespace hexcmap

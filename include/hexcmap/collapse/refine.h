@@ -23,15 +23,19 @@ namespace hexcmap {
 /// self-intersecting: some hex would hold the class in two directions).
 std::string refine_refusal(const Sheet& sheet);
 
+/// What refine_sheet did, or why it did not.
 struct Refine_report {
-  bool done = false;
+  bool done = false;   ///< the split was made and passed its checks
   std::string reason;  ///< why it was refused or rolled back
+  ///@{ Hexes of the map before and after.
   std::size_t hexes_before = 0, hexes_after = 0;
+  ///@}
   /// The ends of the edge each new vertex splits, by new vertex id (new
   /// vertices are numbered after the existing ones, in this order).
   std::vector<std::array<std::uint32_t, 2>> midpoints;
 };
 
+/// \fn Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invariants* known)
 /// Splits `sheet`.  The first half of each sheet hex keeps its id, the
 /// second is appended.  New vertices get flags 0 and the origin of the
 /// edge's first end; the others keep their tags (Vertex_tags).
@@ -42,11 +46,15 @@ struct Refine_report {
 /// Dart handles into the map are stale afterwards either way.
 /// `known`, when given, holds the map's signature (without lengths), Euler
 /// characteristic and component count, to spare recomputing them.
+
+/// What a split keeps: the map's singularity signature, Euler
+/// characteristic and base-complex component count.
 struct Refine_invariants {
-  std::string signature;
-  std::int64_t euler = 0;
-  std::size_t components = 0;
+  std::string signature;      ///< signature(S, false)
+  std::int64_t euler = 0;     ///< chi of the map
+  std::size_t components = 0; ///< B's components
 };
+/// The Refine_invariants of `map`.  \pre map valid
 Refine_invariants refine_invariants(Hex_map& map);
 Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invariants* known = nullptr);
 

@@ -76,30 +76,46 @@
 
 namespace hexcmap {
 
+/// A block's configuration (step 1 of the header comment): its four corners
+/// at one end, two and two (adjacent), or three and one.
 enum class Patch_type { original, diagonal, trigonal };
 
 /// The patch of one block of the candidate.
 struct Component_patch {
   std::uint32_t block = 0;  ///< in the block structure given
-  Patch_type type = Patch_type::original;
+  Patch_type type = Patch_type::original;  ///< its configuration
   /// Corners at the right end, by the block's corners of its cross-section
   /// (0, 0), (1, 0), (1, 1), (0, 1) (cyclic order).
   std::array<bool, 4> right{};
+  ///@{
   std::size_t left_hexes = 0, right_hexes = 0;  ///< hexes sent to each side
+  ///@}
 };
 
+/// How correct_candidate chooses among equally good corners and paths.
 struct Correction_options {
   std::uint64_t seed = 0;  ///< of the coins among equally good corners
   std::size_t paths = 32;  ///< Yen paths tried per diagonal B-edge
 };
 
+/// What correct_candidate found and did.
 struct Correction_report {
+  ///@{
   std::size_t middle_blocks = 0, width = 0;       ///< the candidate's blocks, T
+  ///@}
+  ///@{ The candidate's parallel B-edges, and the corners Condition 1 forces.
   std::size_t parallel_edges = 0, forced_corners = 0;
+  ///@}
+  ///@{ Middle blocks of each Patch_type.
   std::size_t original = 0, diagonal = 0, trigonal = 0;
+  ///@}
+  ///@{ Diagonal B-edges found (step 2), and the Yen paths tried for them.
   std::size_t diagonal_edges = 0, paths_tried = 0;
+  ///@}
   std::size_t surface_quads = 0;                  ///< |F'_m|
+  ///@{ Blocks of B and of B'.
   std::size_t blocks_before = 0, blocks_after = 0;
+  ///@}
   std::vector<Component_patch> patches;           ///< by middle block
   std::string problem;                            ///< "" or why it was refused
   /// Refused because a block is one hex thick where its patch must cut it
@@ -107,9 +123,10 @@ struct Correction_report {
   bool needs_refining = false;
 };
 
+/// What correct_candidate returns.
 struct Correction_result {
   std::vector<std::uint32_t> block_of_hex;  ///< B'; empty when refused
-  Correction_report report;
+  Correction_report report;                 ///< how, or why not
 };
 
 /// The irregular edges of a mesh (interior valence != 4, boundary valence

@@ -20,6 +20,7 @@ std::vector<std::array<std::uint32_t, 4>> boundary_quads(const Hex_mesh& mesh);
 /// four around its centroid (symmetric, unlike a diagonal split).
 class Boundary_surface {
  public:
+  /// The surface of boundary_quads(mesh).  \pre the mesh builds (build_hex_map)
   explicit Boundary_surface(const Hex_mesh& mesh);
   ~Boundary_surface();
   Boundary_surface(const Boundary_surface&) = delete;
@@ -29,7 +30,7 @@ class Boundary_surface {
   Point3 closest_point(const Point3& p) const;
   /// The same, and the unit normal of the triangle it lies on.
   Point3 closest_point(const Point3& p, Point3& normal) const;
-  double distance(const Point3& p) const;
+  double distance(const Point3& p) const;  ///< from p to its closest point
   /// The same, the search starting from `hint` (a point of the surface
   /// near p's closest point: faster, same result), which becomes p's
   /// closest point.  Queries are safe from several threads at once (the
@@ -41,9 +42,10 @@ class Boundary_surface {
   /// `weights` of its 4 vertices (barycentric in the quad's centroid fan;
   /// they sum to 1, and the point is sum weights[i] * vertex i).
   struct Location {
-    std::array<std::uint32_t, 4> quad{};
-    std::array<double, 4> weights{};
+    std::array<std::uint32_t, 4> quad{};  ///< \see Location
+    std::array<double, 4> weights{};       ///< \see Location
   };
+  /// The closest point of the surface to p, and where it lies.
   Point3 closest_point(const Point3& p, Location& where) const;
   /// Length of the diagonal of the surface's bounding box.
   double diagonal() const { return diagonal_; }
@@ -75,7 +77,9 @@ class Boundary_surface {
 /// alignments of Li et al. meshes checked, 32 steps move the ratio by at
 /// most 0.0001 from `measure`; `search` gives up to 0.0005 less.
 struct Hausdorff_steps {
-  static constexpr int measure = 8, search = 4;
+  ///@{
+  static constexpr int measure = 8, search = 4;  ///< \see Hausdorff_steps
+  ///@}
 };
 
 /// The two halves of the sampled Hausdorff distance between surfaces a and
@@ -84,10 +88,15 @@ struct Hausdorff_steps {
 /// scaled, and the sample of b farthest from a (the first of them, in
 /// fine_samples() order).
 struct Hausdorff_halves {
+  ///@{ The largest distance of a's samples to b, and of b's to a.
   double a_to_b = 0, b_to_a = 0;
-  Point3 farthest_of_b{};
+  ///@}
+  Point3 farthest_of_b{};  ///< the sample of b at distance b_to_a from a
+  /// The sampled Hausdorff distance: the larger half.
   double max() const { return a_to_b > b_to_a ? a_to_b : b_to_a; }
 };
+/// The Hausdorff_halves of a and b, sampled on a grid of `steps` per
+/// triangle edge.  \pre steps >= 1
 Hausdorff_halves hausdorff_halves(const Boundary_surface& a, const Boundary_surface& b,
                                   int steps = Hausdorff_steps::measure);
 

@@ -20,12 +20,18 @@
 
 namespace hexcmap {
 
+/// Where a vertex lies: inside, on the boundary surface, on a feature curve
+/// (not a corner), or at a corner.
 enum class Vertex_role : std::uint8_t { interior, surface, curve, corner };
 
+/// The feature edges and corners of a mesh's boundary, as detect_features
+/// finds them.
 struct Boundary_features {
   std::vector<Vertex_role> role;                   ///< by vertex
   std::vector<std::array<std::uint32_t, 2>> edges; ///< the feature edges
+  ///@{ Vertices of role corner, and of role curve.
   std::size_t corners = 0, curve_vertices = 0;
+  ///@}
 };
 
 /// \pre the mesh builds (build_hex_map)
@@ -34,11 +40,13 @@ Boundary_features detect_features(const Hex_mesh& mesh, double angle_degrees = 3
 /// The feature edges of a mesh as segments to project onto.
 class Feature_curves {
  public:
+  /// The segments of features.edges, on the points of `mesh`.
+  /// \pre `features` detected on `mesh`
   Feature_curves(const Hex_mesh& mesh, const Boundary_features& features);
   ~Feature_curves();
   Feature_curves(const Feature_curves&) = delete;
   Feature_curves& operator=(const Feature_curves&) = delete;
-  bool empty() const;
+  bool empty() const;  ///< whether there is no feature edge
   /// The closest point on any feature edge.  \pre !empty()
   Point3 closest_point(const Point3& p) const;
   /// The same, and the unit direction of the feature edge it lies on.

@@ -23,19 +23,25 @@
 
 namespace hexcmap {
 
+/// How smooth() runs (see the header comment).
 struct Smoothing_options {
-  int passes = 30;
-  double step = 0.5;
+  int passes = 30;    ///< the most passes; fewer when a pass moves nothing
+  double step = 0.5;  ///< weight of the neighbours' average in the first trial
 };
 
+/// What smooth() or polish() did.
 struct Smoothing_report {
-  int passes = 0;
-  std::size_t moves = 0;
+  int passes = 0;          ///< passes (polish: sweeps) that moved some vertex
+  std::size_t moves = 0;   ///< vertex moves kept, over all passes
+  ///@{ The mesh's quality before and after.
   Quality_summary before, after;
+  ///@}
 };
 
 /// \pre role.size() == mesh.points.size(); `curves` is not empty when some
 ///      role is Vertex_role::curve
+/// Smooths the free vertices of `mesh` by the passes of the header comment,
+/// projecting them onto `surface` and `curves` by `role`.
 Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Smoothing_options& options = {});
 
@@ -54,13 +60,14 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
 /// once `stall_sweeps` sweeps in a row have raised the mesh's minimum by
 /// less than `stall_gain` each.
 struct Polish_options {
-  double below = 0.5;
-  int sweeps = 100;
-  double softness = 40;
-  int stall_sweeps = 5;
-  double stall_gain = 1e-4;
+  double below = 0.5;        ///< scaled Jacobian under which a hex's vertices move
+  int sweeps = 100;          ///< the most sweeps
+  double softness = 40;      ///< sharpness of the soft minimum
+  int stall_sweeps = 5;      ///< sweeps in a row of small gains that stop the polish
+  double stall_gain = 1e-4;  ///< a gain of the minimum below this is small
 };
 
+/// Polishes `mesh` as Polish_options describes.
 /// \pre as smooth()
 Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
                         const std::vector<Vertex_role>& role, const Polish_options& options = {});

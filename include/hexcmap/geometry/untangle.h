@@ -22,9 +22,10 @@
 
 namespace hexcmap {
 
+/// How untangle() runs (see the header comment).
 struct Untangle_options {
-  int outer_iterations = 30;
-  int inner_iterations = 60;
+  int outer_iterations = 30;  ///< the most outer iterations (fewer once the smallest D is > 0.05)
+  int inner_iterations = 60;  ///< L-BFGS iterations of each inner minimisation
   /// Boundary sliding (set all three, or none): vertices that are not fixed
   /// and whose role is surface or curve move too, held near the reference
   /// by a penalty sliding_weight * (distance to the tangent plane of
@@ -32,9 +33,9 @@ struct Untangle_options {
   /// / hex scale)^2, refreshed every outer iteration, and are projected onto
   /// the surface or curves at the end.  Corners do not move.
   const Boundary_surface* surface = nullptr;
-  const Feature_curves* curves = nullptr;
-  const std::vector<Vertex_role>* role = nullptr;
-  double sliding_weight = 100;
+  const Feature_curves* curves = nullptr;         ///< \see surface
+  const std::vector<Vertex_role>* role = nullptr; ///< by vertex; \see surface
+  double sliding_weight = 100;                    ///< \see surface
   /// Coverage, with sliding: each sample of `surface` pulls the closest
   /// point of the mesh's own boundary toward it (weight coverage_weight /
   /// hex scale^2, spread over that quad's vertices), so that no part of the
@@ -46,11 +47,16 @@ struct Untangle_options {
   std::vector<double> hex_scale;
 };
 
+/// What untangle() did.
 struct Untangle_report {
-  int outer_iterations = 0;
+  int outer_iterations = 0;  ///< outer iterations run
+  ///@{ Hex corners with det J <= 0, before and after.
   std::size_t inverted_corners_before = 0, inverted_corners_after = 0;
+  ///@}
 };
 
+/// Moves the vertices of `mesh` that are not `fixed` to lower the energy E
+/// of the header comment.
 /// \pre fixed.size() == mesh.points.size()
 Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o = {});
 

@@ -56,11 +56,11 @@ namespace hexcmap {
 ///   gives).
 template <class Graph>
 struct Weighted_path {
-  using Vertex = typename boost::graph_traits<Graph>::vertex_descriptor;
-  using Edge = typename boost::graph_traits<Graph>::edge_descriptor;
-  std::vector<Edge> edges;
-  std::vector<Vertex> vertices;
-  double length = 0;
+  using Vertex = typename boost::graph_traits<Graph>::vertex_descriptor;  ///< the graph's vertex
+  using Edge = typename boost::graph_traits<Graph>::edge_descriptor;      ///< the graph's edge
+  std::vector<Edge> edges;        ///< in order from the source
+  std::vector<Vertex> vertices;   ///< from the source to the target
+  double length = 0;              ///< the sum of the edges' weights
 };
 
 namespace yen_detail {
@@ -402,6 +402,10 @@ struct Candidate_less {
 /// Dijkstra for h (bench/bench_yen.cpp).  Memory O(V + k L) plus the
 /// candidates (at most k L paths of at most V vertices).
 ///
+/// \param g the graph.
+/// \param s the source vertex.
+/// \param t the target vertex.
+/// \param k the most paths reported.
 /// \tparam Graph an IncidenceGraph and VertexListGraph (e.g.
 ///   adjacency_list<vecS, vecS, undirectedS | directedS | bidirectionalS,
 ///   ...>); with undirectedS or bidirectionalS the spur searches are goal
@@ -531,6 +535,8 @@ OutputIterator yen_k_shortest_paths(const Graph& g, typename boost::graph_traits
 /// k shortest (tried in the order of for_each_k_shortest_path); nullopt when
 /// none of them is accepted.  E.g. the shortest path of a mesh's edge graph
 /// with no three edges in one hex (issue 20, §4.4.2).
+/// \param g, s, t, k, w as for for_each_k_shortest_path (with the graph's
+///   own vertex_index map).
 /// \param accept called as accept(const Weighted_path<Graph>&) -> bool.
 template <class Graph, class WeightMap, class Predicate>
 std::optional<Weighted_path<Graph>> shortest_accepted_path(const Graph& g,

@@ -47,9 +47,11 @@ class Atomic_file {
   /// \throws Output_error naming the target; the target is then untouched.
   void commit();
 
+  /// The path the constructor was given.
   const std::string& target() const noexcept { return target_; }
   /// The file that commit() replaces: `target` with its symbolic links followed.
   const std::string& written_path() const noexcept { return written_; }
+  /// The temporary file the bytes go to until commit().
   const std::string& temp_path() const noexcept { return temp_; }
 
  private:

@@ -23,7 +23,7 @@
 
 namespace hexcmap {
 
-using Point3 = std::array<double, 3>;
+using Point3 = std::array<double, 3>;  ///< x, y, z
 using Hex_vertices = std::array<std::uint32_t, 8>;  ///< zero-based vertex ids
 
 /// The six faces of a hex as vertex positions 0..7, each listed so that its
@@ -57,14 +57,14 @@ inline Hex_vertices mirrored(const Hex_vertices& h) {
 /// A polyline to write beside the hexes (e.g. a singular curve): vertex ids
 /// into Hex_mesh::points.
 struct Polyline {
-  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint32_t> vertices;  ///< in order along the line
 };
 
 /// Hex mesh as arrays.  Invariant after a successful read: every hex id is
 /// < points.size(), every point is finite, every point is used by some hex.
 struct Hex_mesh {
-  std::vector<Point3> points;
-  std::vector<Hex_vertices> hexes;
+  std::vector<Point3> points;       ///< by vertex id
+  std::vector<Hex_vertices> hexes;  ///< by hex id: 8 vertex ids in the order drawn above
 };
 
 /// By vertex id, the ids of the hexes that hold the vertex, in increasing order.

@@ -21,6 +21,7 @@ class Input_error : public std::runtime_error {
   /// \pre `line` is 1-based, or 0 for "no line".
   Input_error(std::string file, std::size_t line, std::string message);
 
+  /// The FILE of what(): the name the reader was given.
   const std::string& file() const noexcept { return file_; }
   /// 1-based line of the offending token, 0 if none.
   std::size_t line() const noexcept { return line_; }

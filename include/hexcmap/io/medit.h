@@ -24,8 +24,10 @@ namespace hexcmap::io {
 /// Required*, Normals, Tangents, NormalAt*, TangentAt*, their P2/Q2 variants)
 /// are skipped and named in report->skipped_sections.  References are ignored.
 ///
+/// \param text    the whole file.
 /// \param name    file name used in error messages.
 /// \param report  if not null, reset and then filled (format "medit").
+/// \param limits  bounds checked while the sections are read (max_tokens).
 /// \post the Hex_mesh invariant holds (ids in range, points finite and all used);
 ///       hexes keep file order; vertices keep file order after unused ones are
 ///       dropped.

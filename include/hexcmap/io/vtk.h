@@ -31,9 +31,11 @@ namespace hexcmap::io {
 /// (type 23), are skipped and counted in report->skipped_cells.  Each repair
 /// adds a line to report->warnings.
 ///
+/// \param bytes   the whole file.
 /// \param name    file name used in error messages.
 /// \param report  if not null, reset and then filled (format "vtk-ascii" or
 ///                "vtk-binary").
+/// \param limits  bounds checked while the sections are read (max_tokens).
 /// \post the Hex_mesh invariant holds; hexes keep file order; vertices keep
 ///       file order after unused ones are dropped.
 /// \throws Input_error on anything else, among them: the VTK 5 OFFSETS /

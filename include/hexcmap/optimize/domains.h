@@ -51,21 +51,29 @@
 
 namespace hexcmap {
 
+/// Which domains optimize_domains re-places, and how often.
 struct Domain_options {
   int max_passes = 4;          ///< >= 0
   bool regular_edges = true;   ///< also the domains of interior B-edges of valence 4
-  bool face_domains = true;
+  bool face_domains = true;    ///< also the face domains (off: edge domains only)
   unsigned threads = 0;        ///< 0: all cores (oneTBB's default); 1: serial
 };
 
+/// What optimize_domains did.
 struct Domain_report {
+  ///@{
   std::size_t edge_domains = 0, face_domains = 0;  ///< domains the structure has
-  std::size_t passes = 0;
+  ///@}
+  std::size_t passes = 0;  ///< passes run
+  ///@{
   /// Over all passes, by outcome: taken; refused for a fold, a point outside
   /// the map, or a scaled Jacobian no better.
   std::size_t taken = 0, folded = 0, clamped = 0, no_better = 0;
+  ///@}
+  ///@{ The mesh's scaled Jacobian before and after.
   Quality_summary before, after;
-  double seconds = 0;
+  ///@}
+  double seconds = 0;  ///< wall time
 };
 
 /// The exponential map of an edge domain: lattice point (i, j) (in hex
@@ -75,6 +83,8 @@ struct Domain_report {
 /// \pre valence >= 3, 0 <= sector < valence
 std::array<double, 2> fan_parameter(double i, double j, int sector, int valence);
 
+/// Runs the passes of the header comment on `mesh`, with the block
+/// structure `blocks`.
 /// \pre every lattice's vertex ids index mesh.points and its cells are
 ///      hexes of `mesh` (block_partition_of accepts them); options.max_passes >= 0
 /// \throws std::invalid_argument when options.max_passes < 0

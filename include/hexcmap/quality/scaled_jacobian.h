@@ -24,6 +24,8 @@
 
 namespace hexcmap {
 
+/// The scaled Jacobian given where a needed edge or axis has zero length
+/// (the value is undefined there): the worst value, as for an inverted hex.
 inline constexpr double degenerate_value = -1.0;
 
 /// The three neighbours (a, b, c) of each hex corner, ordered so that the
@@ -31,7 +33,7 @@ inline constexpr double degenerate_value = -1.0;
 inline constexpr int hex_corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
                                                     {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
 
-using Hex_points = std::array<Point3, 8>;
+using Hex_points = std::array<Point3, 8>;  ///< a hex's corners in io/hex_mesh.h order
 
 /// min over the 8 corner values (the paper's first author's code).
 double scaled_jacobian_corners(const Hex_points& p);
@@ -43,9 +45,14 @@ std::array<double, 9> scaled_jacobian_values(const Hex_points& p);
 /// true when some needed edge or axis has zero length.
 bool is_degenerate(const Hex_points& p);
 
+/// The scaled Jacobian of a mesh's hexes, as summarize_quality measures it.
 struct Quality_summary {
+  ///@{
   double min = 0, mean = 0;                  ///< 9-value form (Verdict)
+  ///@}
+  ///@{
   double min_corners = 0, mean_corners = 0;  ///< 8-corner form
+  ///@}
   std::size_t inverted = 0;    ///< hexes with 9-value scaled Jacobian <= 0 (degenerate included)
   std::size_t degenerate = 0;  ///< hexes with a zero-length edge or axis
 };

@@ -47,14 +47,18 @@ namespace hexcmap {
 /// lattice_corner[dx + 2 dy + 4 dz].  (It is its own inverse.)
 inline constexpr std::array<int, 8> lattice_corner = {0, 1, 3, 2, 4, 5, 7, 6};
 
+/// A block as a lattice of the mesh's vertex ids: an a x b x c grid of hexes.
 struct Block_lattice {
   std::array<int, 3> size{};           ///< hexes along x, y, z (each >= 1)
   std::vector<std::uint32_t> vertices; ///< (a+1)(b+1)(c+1) vertex ids, x fastest
 
+  /// The position of lattice point (i, j, k) in `vertices`.
   std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * (size[1] + 1) + j) * (size[0] + 1) + i;
   }
+  /// The vertex id at lattice point (i, j, k).  \pre 0 <= i <= a, 0 <= j <= b, 0 <= k <= c
   std::uint32_t at(int i, int j, int k) const { return vertices[index(i, j, k)]; }
+  /// a b c.
   std::size_t hexes() const { return static_cast<std::size_t>(size[0]) * size[1] * size[2]; }
 };
 

@@ -35,6 +35,7 @@
 
 namespace hexcmap {
 
+/// How remesh runs (see the header comment).
 struct Remesh_options {
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
   double feature_angle = 35.0;   ///< degrees; see detect_features
@@ -50,25 +51,38 @@ struct Remesh_options {
 
 /// The structure both meshes are compared by.
 struct Structure_counts {
+  ///@{ Base-complex counts (as in Base_complex_info).
   std::size_t nodes = 0, edges = 0, faces = 0, components = 0, blocks = 0;
+  ///@}
   std::string signature;  ///< singularity signature without lengths
+  /// Member-wise equality.
   friend bool operator==(const Structure_counts&, const Structure_counts&) = default;
 };
 
+/// What remesh did and found.
 struct Remesh_report {
-  Reparam_report reparam;
+  Reparam_report reparam;  ///< of the re-parameterization
+  ///@{ Hexes of the input and of the output.
   std::size_t hexes_before = 0, hexes_after = 0;
+  ///@}
+  ///@{ Scaled Jacobian of the input, of the sampled mesh, of the output.
   Quality_summary sj_before, sj_sampled, sj_after;
+  ///@}
   Domain_report domains;  ///< the structure optimization (optimize/domains.h), when it ran
   double hausdorff_ratio = 0;  ///< boundary distance / bounding-box diagonal
+  ///@{ The structure of the input and of the output.
   Structure_counts structure_before, structure_after;
+  ///@}
   /// "" when the output passed the checks; else what differs (then the
   /// output must not be written).
   std::string problem;
   std::vector<std::string> warnings;  ///< the input's repairs (build_hex_map)
+  ///@{ Wall time: in all, of the geometry, of the checks.
   double seconds = 0, seconds_geometry = 0, seconds_checks = 0;
+  ///@}
 };
 
+/// Re-meshes `input` into `output` as the header comment describes.
 /// \pre `input` builds (build_hex_map throws Build_error otherwise; a wholly
 ///      mirrored input is re-oriented in place)
 /// \throws Build_error on an input that is not a manifold hex mesh;

@@ -83,6 +83,7 @@
 
 namespace hexcmap {
 
+/// What reparameterize makes: the hex count and the output's roles.
 struct Reparam_options {
   std::size_t target_hexes = 0;  ///< N; 0: the input mesh's hex count
   /// When set (by vertex of the input), the output's roles are derived:
@@ -96,26 +97,39 @@ struct Reparam_options {
   int min_group_edges = 1;
 };
 
+/// What reparameterize found and did, step by step (header comment).
 struct Reparam_report {
+  ///@{ The entities of step 1, and the groups of parallel B-edges of step 4.
   std::size_t blocks = 0, nodes = 0, b_edges = 0, b_faces = 0, sheet_groups = 0;
+  ///@}
   double w = 0;                 ///< eq. 3's weight after the bisection
   double w_eq3 = 0;             ///< eq. 3's weight before it
+  ///@{ N; the hex count the sizes of step 4 give; the output's hex count.
   std::size_t target_hexes = 0, estimated_hexes = 0, hexes = 0;
+  ///@}
+  ///@{
   /// Cells whose map is folded: with mean value weights, and left after the
   /// uniform-weight fallback.
   std::size_t folded_tets_mean_value = 0, folded_tets = 0;
   std::size_t folded_triangles_mean_value = 0, folded_triangles = 0;
+  ///@}
+  ///@{ Blocks and B-faces solved again with uniform weights (step 3).
   std::size_t fallback_blocks = 0, fallback_faces = 0;
+  ///@}
   std::size_t clamped_points = 0;  ///< lattice points no cell held
+  ///@{ Wall time of steps 1-3, and of steps 4-5.
   double seconds_parameterization = 0, seconds_sampling = 0;
+  ///@}
 };
 
+/// The re-parameterized mesh and its block structure.
 struct Reparam_result {
-  Hex_mesh mesh;
+  Hex_mesh mesh;  ///< the output
   std::vector<Block_lattice> blocks;  ///< the output's block structure (same block order)
   std::vector<Vertex_role> role;      ///< by output vertex; empty without options.features
 };
 
+/// Re-parameterizes and re-discretizes `mesh` block by block (header comment).
 /// \pre mesh is a valid hex mesh (its hexes positively oriented) and
 ///      blocks a partition of its hexes (block_structure.h)
 /// \throws Block_structure_error when a block is no topological cube under

@@ -25,7 +25,7 @@
 
 namespace hexcmap {
 
-using Param3 = std::array<double, 3>;
+using Param3 = std::array<double, 3>;  ///< a point of parameter space (u, v, w)
 
 /// Hexes over their own vertex numbering.
 struct Hex_region {
@@ -33,6 +33,8 @@ struct Hex_region {
   std::vector<std::array<std::uint32_t, 8>> corners;  ///< by hex: region vertex at lattice corner dx + 2 dy + 4 dz
 };
 
+/// The weights solve_region solves with: Ju-Schaefer-Warren mean value
+/// weights, or uniform weights over the edge neighbours (see above).
 enum class Region_weights { mean_value, uniform };
 
 /// Solves the parameters of the free vertices (fixed[v] == 0): each the
@@ -62,6 +64,7 @@ class Region_sampler {
   ~Region_sampler();
   Region_sampler(const Region_sampler&) = delete;
   Region_sampler& operator=(const Region_sampler&) = delete;
+  /// The position of parameter point u; `clamped` says whether no tet held u.
   Point3 at(const Param3& u, bool& clamped) const;
 
  private:

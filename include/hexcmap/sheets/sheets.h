@@ -21,11 +21,13 @@
 
 namespace hexcmap {
 
+/// A sheet: a class of parallel edges and the layer of hexes (blocks, in
+/// B) that holds them.
 struct Sheet {
   std::vector<Dart> edges;          ///< one dart per edge of the class, all positively signed when orientable
   std::vector<std::uint32_t> hexes; ///< hex ids of the layer, each once, increasing
-  bool orientable = true;
-  bool self_intersecting = false;
+  bool orientable = true;           ///< no dart of the class is met with both signs
+  bool self_intersecting = false;   ///< some hex holds edges of the class in two directions
 };
 
 /// The sheet of the edge of `d`.  \pre map valid.
@@ -45,11 +47,15 @@ std::vector<Sheet> extract_sheets(Hex_map& map);
 ///  N  components of B outside the sheet (|B_C| minus the sheet's).
 struct Base_complex_sheet {
   Sheet sheet;                       ///< in B
+  ///@{
   std::vector<Dart> left, right;     ///< B darts, one per block face of F_l, F_r
+  ///@}
   std::size_t blocks = 0;            ///< blocks in the middle part
+  ///@{
   std::size_t area = 0, width = 0, outside = 0;  ///< A, T, N
+  ///@}
   double weight = 0;                 ///< W
-  bool candidate = false;
+  bool candidate = false;            ///< a valid-removal candidate (§4.2)
   std::string reason;                ///< why not a candidate ("" when it is one)
 };
 

@@ -25,9 +25,11 @@
 
 namespace hexcmap {
 
+/// The type of a mesh edge: its valence and whether it is on the boundary.
 struct Edge_valence {
   int valence = 0;       ///< hexes around the edge
   bool boundary = false; ///< some quad at the edge is on the boundary
+  /// Interior with valence != 4, or on the boundary with valence != 2.
   bool irregular() const { return boundary ? valence != 2 : valence != 4; }
 };
 
@@ -37,28 +39,34 @@ Edge_valence edge_valence(const Lcc& m, Dart_const d);
 /// "I3", "B1", ...: the histogram key of an edge type.
 std::string valence_key(const Edge_valence& e);
 
+/// A vertex of the Singularity_graph: a singular node, or a ring anchor.
 struct Singular_node {
   std::uint32_t vertex = 0;  ///< mesh vertex id (for a ring anchor: the ring's first vertex)
   Dart dart{};               ///< a dart whose origin is the node
   bool ring_anchor = false;  ///< graph vertex that only carries a closed curve
 };
 
+/// An edge of the Singularity_graph: a singular curve.
 struct Singular_curve {
   std::vector<Dart> darts;             ///< one dart per mesh edge, each running along the curve
   std::vector<std::uint32_t> vertices; ///< darts.size()+1 ids; first == last when closed
-  Edge_valence type;
-  bool closed = false;
+  Edge_valence type;  ///< the type of each of its mesh edges
+  bool closed = false;  ///< a ring: a self-loop on a ring anchor
 };
 
+/// S as a graph: singular nodes (and ring anchors) joined by singular curves.
 using Singularity_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
                                                 Singular_node, Singular_curve>;
 
+/// The singularity structure S of a mesh, with its counts.
 struct Singularity_structure {
-  Singularity_graph graph;
+  Singularity_graph graph;  ///< the nodes and curves
   std::map<std::string, std::size_t> histogram;  ///< irregular mesh edges by valence_key
-  std::size_t irregular_edges = 0;
+  std::size_t irregular_edges = 0;  ///< mesh edges that are irregular
   std::size_t singular_nodes = 0;  ///< graph vertices that are not ring anchors
+  ///@{ Singular curves with two ends, and rings.
   std::size_t open_curves = 0, closed_curves = 0;
+  ///@}
   /// curves by kind: "I3 open" -> count, ...
   std::map<std::string, std::size_t> curves_by_type;
 };

@@ -46,30 +46,42 @@ Page_mesh prepare_page_mesh(Hex_mesh mesh, std::string name, const Stage_callbac
 /// AR = (before - after) / before, scaled Jacobian min / mean (9-value
 /// form), hexes, and hausdorff_ratio(aligned, input).
 struct Table1_row {
+  ///@{ Hexes of the input and of the aligned mesh.
   std::size_t hexes_before = 0, hexes_after = 0;
+  ///@}
+  ///@{ Base-complex components of the input and of the aligned mesh.
   std::size_t components_before = 0, components_after = 0;
-  double ar = 0;
+  ///@}
+  double ar = 0;  ///< (components_before - components_after) / components_before
+  ///@{ Scaled Jacobian of the input and of the aligned mesh.
   Quality_summary sj_before, sj_after;
-  double hausdorff_ratio = 0;
+  ///@}
+  double hausdorff_ratio = 0;  ///< hausdorff_ratio(aligned, input)
 };
 /// \pre both have no problem
 Table1_row table1_row(const Page_mesh& input, const Page_mesh& aligned);
 
+/// How page_html writes the page.
 struct Page_options {
   std::string title;  ///< "" : the meshes' names
 };
 
 /// What a written page holds.
 struct Page_report {
-  std::size_t bytes = 0;
+  std::size_t bytes = 0;  ///< of the HTML
+  /// The counts of one mesh on the page.
   struct Mesh_summary {
-    std::string name;
+    std::string name;  ///< as given to prepare_page_mesh
+    ///@{ Hexes, base-complex components and blocks, singular curves, B-edges.
     std::size_t hexes = 0, components = 0, blocks = 0, singular_curves = 0, b_edges = 0;
+    ///@}
     std::size_t visible_components = 0;  ///< components with a boundary quad
+    ///@{ Quads of the mesh (each once), and those on one hex only.
     std::size_t faces = 0, boundary_quads = 0;
+    ///@}
   };
-  std::vector<Mesh_summary> meshes;
-  std::optional<Table1_row> table1;
+  std::vector<Mesh_summary> meshes;  ///< in the order given: input, then aligned
+  std::optional<Table1_row> table1;  ///< for a pair of meshes only
   std::string three_revision;  ///< of the three.js inlined, e.g. "111"
 };
 
@@ -99,6 +111,7 @@ Page_report write_page(const std::string& path, const std::vector<const Page_mes
 /// `hexcmap align --json`: hexes_before, hexes_after, components_before,
 /// components_after, ar, sj_before / sj_after {min, mean}, hausdorff_ratio).
 std::string report_text(const Page_report& report, const std::string& output);
+/// \copydoc report_text
 std::string report_json(const Page_report& report, const std::string& output);
 
 }  // namespace hexcmap::view
