@@ -19,7 +19,7 @@ LI2012 = "2012 - All-Hex Meshing using Singularity-Restricted Field"
 REMESH = ["bone", "double torus", "ellipsoid", "fandisk", "fertility", "hanger", "impeller", "joint",
           "rockerarm", "rod", "sculpture", "sculpture/sculpture-B.mesh"]
 ALIGN = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
-CORRECTION = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture"]
+CORRECTION = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
 
 
 def mesh_file(datasets, name):
@@ -86,7 +86,8 @@ def align_table(args):
     print("| mesh | components | geometry kept | hexes (collapse → re-param.) | SJ min/mean collapse | SJ min/mean re-param. | Hausdorff collapse / re-param. | inverted | seconds (re-param.) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in ALIGN:
-        j = run(args, args.cache, "align-" + name.replace(" ", "_"), ["align", mesh_file(args.datasets, name)])
+        j = run(args, args.cache, "align-collapse-" + name.replace(" ", "_"),
+                ["align", mesh_file(args.datasets, name), "--removal", "collapse"])
         c = j["collapse_geometry"]
         print(f"| {name} | {j['components_before']} → {j['components_after']} | {j['geometry']} | "
               f"{j['hexes_before']}: {c['hexes']} → {j['hexes_after']} | {c['sj']['min']:.3f} / {c['sj']['mean']:.3f} | "
@@ -101,7 +102,7 @@ def correction_table(args):
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in CORRECTION:
         for removal in ("collapse", "correction"):
-            key = ("align-" if removal == "collapse" else "align-correction-") + name.replace(" ", "_")
+            key = "align-" + removal + "-" + name.replace(" ", "_")
             j = run(args, args.cache, key, ["align", mesh_file(args.datasets, name), "--removal", removal])
             c = j.get("correction")
             patches = "-"
@@ -117,12 +118,13 @@ def correction_table(args):
 
 
 def domains_table(args):
-    """The structure optimization (§5.3) of each remesh and default align run."""
+    """The structure optimization (§5.3) of each remesh and correction align run."""
     print("| mesh | run | edge + face domains | passes | taken / refused (folded, outside, no better) | SJ min before → after | SJ mean before → after | seconds |")
     print("|---|---|---|---|---|---|---|---|")
     runs = [(name, "remesh", "remesh-" + name.replace(" ", "_").replace("/", "-"), ["remesh", mesh_file(args.datasets, name)])
             for name in REMESH]
-    runs += [(name, "align", "align-" + name.replace(" ", "_"), ["align", mesh_file(args.datasets, name)]) for name in ALIGN]
+    runs += [(name, "align", "align-correction-" + name.replace(" ", "_"),
+              ["align", mesh_file(args.datasets, name), "--removal", "correction"]) for name in CORRECTION]
     for name, kind, key, command in runs:
         j = run(args, args.cache, key, command)
         d = j.get("structure_optimization")

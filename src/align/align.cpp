@@ -663,10 +663,25 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
     if (features.role[v] == Vertex_role::corner) flags |= feature_corner;
     if (features.role[v] == Vertex_role::curve) flags |= on_feature_curve;
   }
-  if (o.removal == Align_removal::correction)
+  r.removal = o.removal != Align_removal::automatic ? o.removal
+              : uses_collapse_steps(o)               ? Align_removal::collapse
+                                                     : Align_removal::correction;
+  if (r.removal == Align_removal::correction) {
     align_by_correction(arrays, o, r, output);
-  else
-    align_by_collapse(h, input, arrays, features, o, r, output);
+    if (o.removal == Align_removal::automatic && r.candidates_removed == 0 && r.candidates_at_start > 0) {
+      Align_report fallback;  // what the removals have not touched yet, and what the correction tried
+      fallback.hexes_before = r.hexes_before;
+      fallback.warnings = std::move(r.warnings);
+      fallback.sj_before = r.sj_before;
+      fallback.feature_corners = r.feature_corners;
+      fallback.feature_curve_vertices = r.feature_curve_vertices;
+      fallback.warnings.push_back("the correction removed no candidate (" + r.stopped + "): the collapse removal ran");
+      fallback.correction = std::move(r.correction);
+      r = std::move(fallback);
+      r.removal = Align_removal::collapse;
+    }
+  }
+  if (r.removal == Align_removal::collapse) align_by_collapse(h, input, arrays, features, o, r, output);
 
   stage(o, "checks");
   Hex_map check;
@@ -688,6 +703,14 @@ Align_report align(const Hex_mesh& input, Hex_mesh& output, const Align_options&
   return r;
 }
 
+bool uses_collapse_steps(const Align_options& o) {
+  const Align_options d;
+  return o.search || o.geometry == Align_geometry::collapse || o.check_each_removal != d.check_each_removal ||
+         o.removal_sj_floor != d.removal_sj_floor || o.geometry_rings != d.geometry_rings ||
+         o.retry_stretched != d.retry_stretched || o.refine != d.refine || o.polish != d.polish ||
+         o.min_stretch != d.min_stretch;
+}
+
 std::string align_options_problem(const Align_options& o) {
   const auto finite_at_least = [](double v, double low) { return std::isfinite(v) && v >= low; };
   if (!finite_at_least(o.alpha, 0)) return "alpha must be a finite number >= 0";
@@ -706,7 +729,7 @@ std::string align_options_problem(const Align_options& o) {
   if (o.removal == Align_removal::correction) {
     if (o.search) return "the search order applies to the collapse removal only";
     if (o.geometry == Align_geometry::collapse) return "the collapse geometry applies to the collapse removal only";
-  } else if (o.seed != 0) {
+  } else if (o.removal == Align_removal::collapse && o.seed != 0) {
     return "seed applies to the correction removal only";
   }
   const bool each_removal = !o.search && o.optimize && o.check_each_removal;

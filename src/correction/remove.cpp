@@ -1,5 +1,6 @@
 #include "hexcmap/correction/remove.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <utility>
@@ -7,6 +8,7 @@
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
 #include "hexcmap/geometry/smooth.h"
+#include "hexcmap/geometry/untangle.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
 #include "hexcmap/report/base_complex_info.h"
@@ -44,6 +46,54 @@ void relax(Hex_mesh& mesh) {
   smooth(mesh, surface, curves, fixed.role);
 }
 
+/// The input's boundary and feature curves, which the loop's meshes slide on.
+struct Reference {
+  Boundary_surface surface;
+  Feature_curves curves;
+  explicit Reference(const Hex_mesh& input) : surface(input), curves(input, detect_features(input)) {}
+};
+
+/// The vertex rings around inverted hexes that untangle_inverted frees:
+/// fewer leave the boundary too little room on curved parts of the surface;
+/// more spread the untangling's distortion into the hexes around.
+constexpr int untangle_rings = 3;
+
+/// Untangles the hexes left inverted, within untangle_rings vertex rings of them:
+/// inner vertices move, boundary vertices slide on the input's surface (its
+/// feature curves' vertices along them, corners and singular-curve
+/// vertices stay), as the remesh geometry untangles; kept only when it
+/// leaves fewer hexes inverted.
+void untangle_inverted(Hex_mesh& mesh, const Reference& reference) {
+  const std::vector<double> sj = scaled_jacobians(mesh);
+  std::vector<char> free(mesh.points.size(), 0);
+  std::size_t inverted = 0;
+  for (std::size_t h = 0; h < sj.size(); ++h)
+    if (sj[h] <= 0) {
+      ++inverted;
+      for (const std::uint32_t v : mesh.hexes[h]) free[v] = 1;
+    }
+  if (inverted == 0) return;
+  for (int ring = 0; ring < untangle_rings; ++ring) {
+    std::vector<char> grown = free;
+    for (const auto& h : mesh.hexes)
+      if (std::any_of(h.begin(), h.end(), [&](std::uint32_t v) { return free[v] != 0; }))
+        for (const std::uint32_t v : h) grown[v] = 1;
+    free = std::move(grown);
+  }
+  std::vector<Vertex_role> role = detect_features(mesh).role;
+  for (const auto& e : irregular_edges(mesh)) role[e[0]] = role[e[1]] = Vertex_role::corner;
+  std::vector<char> fixed(mesh.points.size(), 0);
+  for (std::size_t v = 0; v < fixed.size(); ++v) fixed[v] = !free[v] || role[v] == Vertex_role::corner;
+  Untangle_options o;
+  o.surface = &reference.surface;
+  o.curves = &reference.curves;
+  o.role = &role;
+  o.sliding_weight = 1000;  // as remesh's untangling: the boundary held close to the input
+  Hex_mesh untangled = mesh;
+  untangle(untangled, fixed, o);
+  if (summarize_quality(untangled).inverted < inverted) mesh = std::move(untangled);
+}
+
 }  // namespace
 
 Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options) {
@@ -51,6 +101,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   Correction_removal_report report;
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
   const Hex_mesh input = mesh;  // whose singular curves every mesh of the loop is put back on
+  const Reference reference(input);
   Base_complex_info info = analyze_base_complex(mesh);
   const std::string signature = info.singularity_signature;
   report.components_before = report.components_after = info.components;
@@ -76,6 +127,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       if (problem.empty()) {
         snap_singular_curves(next, input);
         relax(next);
+        untangle_inverted(next, reference);
         next_info = analyze_base_complex(next);
         if (!next_info.valid) problem = "the re-parameterized mesh's base-complex is not valid: " + next_info.validity;
         else if (next_info.singularity_signature != signature) problem = "the re-parameterized mesh's singularity signature differs";

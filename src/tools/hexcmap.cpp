@@ -360,8 +360,11 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
     j["reparameterization"] = reparameterization_json(r.reparameterization);
     j["structure_optimization"] = domains_json(r.structure_optimization);
   }
-  j["removal"] = o.removal == Align_removal::correction ? "correction" : "collapse";
-  if (o.removal == Align_removal::correction) {
+  j["removal"] = r.removal == Align_removal::correction ? "correction" : "collapse";
+  j["removal_asked"] = o.removal == Align_removal::automatic    ? "auto"
+                       : o.removal == Align_removal::correction ? "correction"
+                                                                : "collapse";
+  if (r.removal == Align_removal::correction || !r.correction.stopped.empty()) {
     const Correction_removal_report& c = r.correction;
     Json corrected = Json::array(), skipped = Json::array();
     for (const Correction_step& s : c.steps) {
@@ -408,7 +411,7 @@ void print_align(std::ostream& o, const std::string& in, const std::string& out,
   o << "  singularity structure " << (r.singularity_preserved ? "kept" : "CHANGED") << ", components "
     << (r.components_confirmed ? "confirmed" : "NOT confirmed") << " on the output; hausdorff ratio "
     << fixed(r.hausdorff_ratio) << "\n";
-  if (opt.removal == Align_removal::correction) {
+  if (r.removal == Align_removal::correction) {
     const Correction_removal_report& c = r.correction;
     std::size_t original = 0, diagonal = 0, trigonal = 0;
     for (const Correction_step& s : c.steps)
@@ -689,12 +692,14 @@ int main(int argc, char** argv) {
                         "reparameterization (default: re-mesh the aligned base-complex, §5.1-5.2, with the input's "
                         "hex count) or collapse (the collapse's mesh, restored: the Fig. 8a baseline)")
       ->check(CLI::IsMember({"reparameterization", "collapse"}));
-  std::string removal = "collapse";
+  std::string removal = "auto";
   align_cmd->add_option("--removal", removal,
-                        "collapse (default: each sheet collapsed onto its middle, the geometry restored) or "
-                        "correction (§4.4: onto a zig-zag quad surface through its singularities, the mesh "
-                        "re-parameterized from the simplified base-complex; the singular curves do not move)")
-      ->check(CLI::IsMember({"collapse", "correction"}));
+                        "correction (§4.4: each candidate onto a zig-zag quad surface through its singularities, "
+                        "the mesh re-parameterized from the simplified base-complex; the singular curves do not "
+                        "move), collapse (each sheet collapsed onto its middle, the geometry restored: the Fig. 8a "
+                        "baseline) or auto (default: correction; collapse with --order search or --geometry "
+                        "collapse, or when the correction removes no candidate)")
+      ->check(CLI::IsMember({"auto", "collapse", "correction"}));
   std::int64_t seed = 0;
   align_cmd->add_option("--seed", seed, "--removal correction: seed of the coins among equally good patch corners "
                                         "(default 0)")
@@ -818,7 +823,9 @@ int main(int argc, char** argv) {
       std::cerr << "hexcmap: --target-hexes is the refinement's target; not with --no-refine\n";
       return usage;
     }
-    align_options.removal = removal == "correction" ? Align_removal::correction : Align_removal::collapse;
+    align_options.removal = removal == "correction" ? Align_removal::correction
+                            : removal == "collapse" ? Align_removal::collapse
+                                                    : Align_removal::automatic;
     align_options.seed = static_cast<std::uint64_t>(seed);
     const bool collapse_geometry =
         geometry == "collapse" || (no_optimize && align_options.removal == Align_removal::collapse);

@@ -33,11 +33,39 @@ TEST_F(Cli, AlignByCorrectionRemovesTheOffsetRotations) {
 TEST_F(Cli, CorrectionOptionsThatDoNotApplyAreRefused) {
   ASSERT_EQ(run("generate slab 10 3 5 -o " + path("s.mesh")).status, 0);
   for (const std::string bad : {"--removal correction --order search", "--removal correction --geometry collapse",
-                                "--seed 3", "--removal sideways"}) {
+                                "--removal collapse --seed 3", "--removal sideways"}) {
     const Cli_run r = run("align " + path("s.mesh") + " -o " + path("x.mesh") + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << bad;
   }
+}
+
+TEST_F(Cli, TheDefaultRemovalIsTheCorrectionAndFallsBackToTheCollapse) {
+  // The pillow pair: the correction removes its candidates.
+  ASSERT_EQ(run("generate pillow-pair 3 3 1 -o " + path("p.mesh")).status, 0);
+  const Cli_run p = run("align --json " + path("p.mesh") + " -o " + path("pa.mesh"));
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto j = nlohmann::json::parse(p.out);
+  EXPECT_EQ(j["removal_asked"], "auto");
+  EXPECT_EQ(j["removal"], "correction");
+  EXPECT_EQ(j["components_after"], 57);
+  EXPECT_TRUE(j.contains("correction"));
+  // The torus: the correction removes none of its candidates, so the collapse
+  // removal runs, and the report keeps what the correction tried.
+  ASSERT_EQ(run("generate torus 5 2 6 -o " + path("t.mesh")).status, 0);
+  const Cli_run t = run("align --json " + path("t.mesh") + " -o " + path("ta.mesh"));
+  ASSERT_EQ(t.status, 0) << t.err;
+  const auto k = nlohmann::json::parse(t.out);
+  EXPECT_EQ(k["removal"], "collapse");
+  ASSERT_TRUE(k.contains("correction"));
+  EXPECT_FALSE(k["correction"]["skipped"].empty());
+  bool said = false;
+  for (const auto& w : k["warnings"]) said = said || w.get<std::string>().find("the collapse removal ran") != std::string::npos;
+  EXPECT_TRUE(said) << k["warnings"];
+  // An option of the collapse steps asks for the collapse.
+  const Cli_run c = run("align --json --no-polish " + path("p.mesh") + " -o " + path("pc.mesh"));
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["removal"], "collapse");
 }
 
 TEST_F(Cli, SheetsReportWhatTheCorrectionMakesOfEachCandidate) {

@@ -45,7 +45,7 @@ TEST_F(Cli, RemeshTextReportAndBadArguments) {
 
 TEST_F(Cli, AlignReportsBothGeometriesOnTheSameRemovals) {
   ASSERT_EQ(run("generate pillow-pair 3 3 1 -o " + path("p.mesh")).status, 0);
-  const Cli_run re = run("align --json " + path("p.mesh") + " -o " + path("a.mesh"));
+  const Cli_run re = run("align --json --removal collapse " + path("p.mesh") + " -o " + path("a.mesh"));
   ASSERT_EQ(re.status, 0) << re.err;
   const auto j = nlohmann::json::parse(re.out);
   ASSERT_TRUE(j.contains("reparameterization"));

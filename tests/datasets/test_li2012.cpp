@@ -179,15 +179,15 @@ TEST(Li2012Sheets, SearchOrderReachesThePapersCounts) {
   }
 }
 
-// `hexcmap align` (greedy) end to end: components, the singularity kept on
-// the output rebuilt from its arrays, and the geometry.  The acceptance
-// targets are min >= 0.25, mean >= 0.85, no inverted hex, Hausdorff ratio <=
-// 0.01.  Fandisk (with the sheet splits of step 2b), Bone, Rod, Hanger,
-// Joint and Sculpture-A meet all of them.  Sculpture-A stops at 21
-// components: the geometry step leaves hexes inverted after its sixth
-// greedy removal (width 20, which would give 18), so that removal is rolled
-// back (README, limits).
-TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
+// `hexcmap align` with the collapse removal (greedy) end to end: components,
+// the singularity kept on the output rebuilt from its arrays, and the
+// geometry.  The acceptance targets are min >= 0.25, mean >= 0.85, no
+// inverted hex, Hausdorff ratio <= 0.01.  Fandisk (with the sheet splits of
+// step 2b), Bone, Rod, Hanger, Joint and Sculpture-A meet all of them.
+// Sculpture-A stops at 21 components: the geometry step leaves hexes
+// inverted after its sixth greedy removal (width 20, which would give 18),
+// so that removal is rolled back (README, limits).
+TEST(Li2012Align, GreedyCollapseAlignmentKeepsStructureAndGeometry) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
   struct Row {
@@ -200,7 +200,9 @@ TEST(Li2012Align, GreedyAlignmentKeepsStructureAndGeometry) {
     const auto path = li2012_file(root, r.file);
     const Hex_mesh mesh = io::read_mesh(path.string());
     Hex_mesh out;
-    const Align_report a = align(mesh, out);
+    Align_options o;
+    o.removal = Align_removal::collapse;
+    const Align_report a = align(mesh, out, o);
     EXPECT_EQ(a.components_after, r.components) << r.file;
     EXPECT_TRUE(a.singularity_preserved) << r.file;
     EXPECT_TRUE(a.components_confirmed) << r.file;
@@ -261,6 +263,41 @@ TEST(Li2012Align, SearchAlignmentMeetsTheTargets) {
   }
 }
 
+// `hexcmap align` with the default options (the correction, and the
+// collapse where it removes nothing: Rod) end to end, against the bars of
+// the re-parameterization issue: components at most the collapse's (18 on
+// Sculpture-A, whose collapse stops at 21), hexes within 10% of the
+// input's, no inverted hex, Hausdorff ratio <= 0.01, the singularity kept;
+// scaled Jacobian min >= 0.25 and mean >= 0.85 on the first five, and on
+// Sculpture-A a minimum above the collapse geometry's 0.124 at 18.
+TEST(Li2012Align, DefaultAlignmentMeetsTheReparameterizationBars) {
+  const char* root = std::getenv("HEXCMAP_DATASETS");
+  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
+  struct Row {
+    const char* file;
+    std::size_t components;
+    double sj_min, sj_mean;
+  };
+  const Row rows[] = {{"fandisk/fandisk.mesh", 30, 0.25, 0.85}, {"bone/bone.mesh", 48, 0.25, 0.85},
+                      {"rod/rod.mesh", 33, 0.25, 0.85},         {"hanger/hanger.mesh", 41, 0.25, 0.85},
+                      {"joint/joint.mesh", 63, 0.25, 0.85},     {"sculpture/sculpture-A.mesh", 18, 0.124, 0.8}};
+  for (const Row& r : rows) {
+    const Hex_mesh mesh = io::read_mesh(li2012_file(root, r.file).string());
+    Hex_mesh out;
+    const Align_report a = align(mesh, out);
+    EXPECT_LE(a.components_after, r.components) << r.file;
+    EXPECT_TRUE(a.singularity_preserved) << r.file;
+    EXPECT_TRUE(a.components_confirmed) << r.file;
+    EXPECT_EQ(a.sj_after.inverted, 0u) << r.file;
+    EXPECT_GT(a.sj_after.min, r.sj_min) << r.file;
+    EXPECT_GE(a.sj_after.mean, r.sj_mean) << r.file;
+    EXPECT_LE(a.hausdorff_ratio, 0.01) << r.file;
+    EXPECT_LE(std::abs(static_cast<double>(a.hexes_after) - static_cast<double>(a.hexes_before)),
+              0.1 * static_cast<double>(a.hexes_before))
+        << r.file;
+  }
+}
+
 // The user's limit p on Fandisk: p = 0 leaves the mesh as it is, and the
 // components never increase with p (49, 40, 30).
 TEST(Li2012Align, LimitPOnFandisk) {
@@ -271,6 +308,7 @@ TEST(Li2012Align, LimitPOnFandisk) {
   const std::size_t expected[] = {49, 40, 30, 30};
   for (std::size_t p = 0; p < 4; ++p) {
     Align_options o;
+    o.removal = Align_removal::collapse;  // the reference trace's removals
     o.max_removals = p;
     Hex_mesh out;
     const Align_report a = align(mesh, out, o);

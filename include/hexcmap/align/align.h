@@ -75,10 +75,13 @@
 
 namespace hexcmap {
 
+/// One removal of align, as Align_options::progress sees it.
 struct Align_step {
   std::size_t removal = 0;  ///< 1, 2, ...
+  ///@{ The candidate's width T; the mesh's hexes and B's components after it.
   std::size_t width = 0, hexes_after = 0, components_after = 0;
-  double weight = 0;
+  ///@}
+  double weight = 0;  ///< the candidate's W
 };
 
 /// Where the output's geometry comes from after the removals.
@@ -89,10 +92,24 @@ enum class Align_geometry {
 
 /// How a candidate is removed.
 enum class Align_removal {
+  /// correction, or collapse when an option of the collapse steps is set
+  /// (uses_collapse_steps) or when the correction removes no candidate
+  /// (then Align_report::correction keeps what it tried)
+  automatic,
   collapse,    ///< steps 2-3d: the sheet collapsed onto its middle, the geometry restored
   correction,  ///< correction/remove.h: corrected onto a zig-zag quad surface (§4.4), re-parameterized from B'
 };
 
+struct Align_options;
+
+/// Whether `o` sets an option of the collapse steps away from its default:
+/// the search order, the collapse geometry, check_each_removal off,
+/// removal_sj_floor, geometry_rings, retry_stretched, refine or polish off,
+/// min_stretch (what Align_removal::automatic takes as asking for the collapse).
+bool uses_collapse_steps(const Align_options& o);
+
+/// What align does, step by step (see the header comment); align_options_problem
+/// says which values and combinations it refuses.
 struct Align_options {
   /// With correction, the steps below are replaced by correction/remove.h's
   /// loop; its result then goes through remesh (reparam/remesh.h) against
@@ -101,12 +118,12 @@ struct Align_options {
   /// the mesh as sampled), and through step 4.  Options of the collapse
   /// steps (search, refine, polish, geometry, check_each_removal and the
   /// step 2' knobs) do not apply to it.
-  Align_removal removal = Align_removal::collapse;
+  Align_removal removal = Align_removal::automatic;
   std::uint64_t seed = 0;  ///< correction: of its coins among equally good corners
   std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
-  double alpha = 6.0;
+  double alpha = 6.0;              ///< of the weights W (§4.3)
   bool search = false;             ///< --order search (beam over removal orders)
-  std::size_t beam_width = 1;
+  std::size_t beam_width = 1;       ///< states the search keeps (Search_options)
   std::size_t max_collapses = 400;  ///< budget of the search
   double feature_angle = 35.0;     ///< degrees; see detect_features
   bool optimize = true;            ///< step 3 (off: positions as the collapse leaves them)
@@ -128,18 +145,20 @@ struct Align_options {
   /// run step 3 again; kept if that passes (Align_report::kept_stretched).
   /// Greedy with check_each_removal only.
   bool retry_stretched = false;
+  ///@{
   /// The geometry targets: step 3 tries a second untangling (with the
   /// coverage term) when the first leaves inverted hexes or misses
   /// `hausdorff_target`; step 2b is tried when the result misses one of
   /// the three (and has no inverted hex), and kept when it does better.
   double hausdorff_target = 0.01, sj_min_target = 0.25, sj_mean_target = 0.85;
+  ///@}
   /// Step 2b: split stretched hex sheets until the
   /// mesh has about `target_hexes` hexes (0: as many as the input), never past 1.15 times
   /// that; only sheets whose parallel edges are on average at least
   /// `min_stretch` times the input's edge lengths there are split.
   bool refine = true;
-  std::size_t target_hexes = 0;
-  double min_stretch = 1.25;
+  std::size_t target_hexes = 0;  ///< \see refine
+  double min_stretch = 1.25;     ///< \see refine
   /// Step 3c (with `optimize`).
   bool polish = true;
   /// Step 3d (with `optimize`; without, the geometry is the collapse's).
@@ -148,19 +167,30 @@ struct Align_options {
   std::function<void(const std::string&)> stage;    ///< at the start of each stage
 };
 
+/// What align did: the paper's Table 1 row, and each step's outcome.
 struct Align_report {
+  ///@{ Hexes of the input and of the output.
   std::size_t hexes_before = 0, hexes_after = 0;
-  std::size_t hexes_after_removals = 0;
+  ///@}
+  std::size_t hexes_after_removals = 0;  ///< before step 2b and the re-parameterization
   std::size_t sheets_split = 0;  ///< by step 2b, in the result kept (0: not tried or not kept)
+  ///@{ Candidates of the input, and those removed.
   std::size_t candidates_at_start = 0, candidates_removed = 0;
+  ///@}
+  ///@{ Base-complex components of the input and of the output.
   std::size_t components_before = 0, components_after = 0;
+  ///@}
   double ar = 0;  ///< (components_before - components_after) / components_before
+  ///@{ Scaled Jacobian of the input (re-oriented if mirrored) and of the output.
   Quality_summary sj_before, sj_after;
+  ///@}
   bool singularity_preserved = false;  ///< output's signature == input's (rebuilt from the arrays)
   bool components_confirmed = false;   ///< output's base-complex has components_after components
   double hausdorff_ratio = 0;          ///< boundary distance / bounding-box diagonal
+  ///@{ The input's feature corners and feature-curve vertices (step 1).
   std::size_t feature_corners = 0, feature_curve_vertices = 0;
-  std::vector<Align_step> steps;
+  ///@}
+  std::vector<Align_step> steps;  ///< the removals kept, in order
   std::string stopped;  ///< why the removal loop ended
   std::size_t rolled_back = 0;  ///< step 2': removals rolled back after the geometry step
   std::size_t kept_stretched = 0;  ///< step 2': removals kept on their retry_stretched retry
@@ -168,15 +198,18 @@ struct Align_report {
   /// Step 3d: whether its result was kept, what it did, and the collapse
   /// geometry's numbers on the same removals (hexes, quality, Hausdorff).
   bool reparameterized = false;
-  Reparam_report reparameterization;
+  Reparam_report reparameterization;  ///< step 3d's re-parameterization (when it ran)
   Domain_report structure_optimization;  ///< of the re-parameterized mesh (optimize/domains.h)
-  std::size_t hexes_collapse = 0;
-  Quality_summary sj_collapse;
-  double hausdorff_collapse = 0;
-  double seconds_reparameterization = 0;
-  Correction_removal_report correction;  ///< the correction's loop (removal == correction)
+  std::size_t hexes_collapse = 0;  ///< hexes of the collapse geometry (steps 2-3c)
+  Quality_summary sj_collapse;     ///< scaled Jacobian of the collapse geometry
+  double hausdorff_collapse = 0;   ///< Hausdorff ratio of the collapse geometry
+  double seconds_reparameterization = 0;  ///< wall time of step 3d
+  Align_removal removal = Align_removal::collapse;  ///< the removal that ran (collapse or correction)
+  Correction_removal_report correction;  ///< the correction's loop, when it ran
   std::vector<std::string> warnings;  ///< the input's repairs (e.g. a wholly mirrored mesh re-oriented)
+  ///@{ Wall time: in all, of the removals, of step 2b, of step 3.
   double seconds = 0, seconds_removals = 0, seconds_refinement = 0, seconds_geometry = 0;
+  ///@}
 };
 
 /// Why `options` cannot run, or "" when they can: a value out of its range

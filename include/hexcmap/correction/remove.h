@@ -14,11 +14,14 @@
 //     step 4: "re-parameterize H guided by B", inserting layers only);
 //  3. the re-parameterized mesh is put back on the input's singular curves
 //     (below) and relaxed: guarded smoothing (geometry/smooth.h) of the
-//     vertices inside the volume and off the singular curves, so that the
+//     vertices inside the volume and off the singular curves; then, where
+//     hexes are still inverted, untangling (geometry/untangle.h) within
+//     three vertex rings of them, the boundary vertices sliding on the
+//     input's surface and feature curves (corners and singular-curve
+//     vertices fixed), kept when it leaves fewer inverted.  So the
 //     staircases of B''s faces, sampled onto lattices, do not pile up
-//     inverted hexes over the removals (Sculpture-A after seven removals:
-//     104 inverted instead of 503, and 18 components reached with an
-//     untangled final geometry instead of 21 after the back-off);
+//     inverted hexes over the removals, which the final geometry would
+//     inherit;
 //  4. checks of the re-parameterized mesh: its base-complex is valid, has
 //     fewer components than before and the blocks of B', and its
 //     singularity signature (without lengths) is the input's; otherwise
@@ -43,43 +46,50 @@
 
 namespace hexcmap {
 
+/// How remove_by_correction runs (see the header comment).
 struct Correction_removal_options {
   std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
   double alpha = 6.0;            ///< of W (§4.3)
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
-  Correction_options correction;
+  Correction_options correction;  ///< for each correct_candidate
   bool keep_meshes = false;      ///< keep the mesh after each removal (report.meshes)
   std::function<void(const struct Correction_step&)> progress;  ///< after each removal
 };
 
 /// One removal kept.
 struct Correction_step {
+  ///@{ The removal's number (1, 2, ...); B's components and the hexes after it.
   std::size_t removal = 0, components_after = 0, hexes_after = 0;
-  double weight = 0;
+  ///@}
+  double weight = 0;  ///< the candidate's W
   bool refined = false;  ///< the mesh was re-parameterized with two layers first
   std::size_t inverted = 0;  ///< hexes inverted in the re-parameterized mesh
   double sj_min = 0;         ///< its scaled Jacobian minimum
-  Correction_report correction;
+  Correction_report correction;  ///< of the candidate removed
 };
 
 /// A candidate tried and not kept.
 struct Correction_skip {
   std::size_t removal = 0;  ///< during which removal
-  double weight = 0;
-  std::string reason;
+  double weight = 0;        ///< the candidate's W
+  std::string reason;       ///< the correction's problem, or the check that failed
 };
 
+/// What remove_by_correction did.
 struct Correction_removal_report {
+  ///@{ B's components before and after the loop.
   std::size_t components_before = 0, components_after = 0;
-  std::size_t candidates_at_start = 0;
-  std::vector<Correction_step> steps;
-  std::vector<Correction_skip> skipped;
-  std::size_t refinements = 0;
+  ///@}
+  std::size_t candidates_at_start = 0;  ///< candidates of the input
+  std::vector<Correction_step> steps;   ///< the removals kept, in order
+  std::vector<Correction_skip> skipped; ///< the candidates tried and not kept
+  std::size_t refinements = 0;          ///< re-parameterizations with two layers (Fig. 13)
   std::string stopped;  ///< why the loop ended
   std::vector<Hex_mesh> meshes;  ///< with keep_meshes: the mesh after each removal kept
-  double seconds = 0;
+  double seconds = 0;  ///< wall time of the loop
 };
 
+/// The loop of the header comment on `mesh`.
 /// \pre mesh builds into a valid hex mesh
 /// \post mesh is the input, or the last re-parameterized mesh whose checks
 ///       passed (its base-complex has report.components_after components);
