@@ -128,7 +128,7 @@ def domains_table(args):
     for name, kind, key, command in runs:
         j = run(args, args.cache, key, command)
         d = j.get("structure_optimization")
-        if d is None:
+        if d is None or j.get("candidates_removed", 1) == 0:  # no removal: nothing was re-meshed
             continue
         f = d["refused"]
         print(f"| {os.path.basename(name).removesuffix('.mesh')} | {kind} | {d['edge_domains']} + {d['face_domains']} | {d['passes']} | "
