@@ -20,6 +20,7 @@
 #include "hexcmap/collapse/refine.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/hex_rings.h"
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
@@ -312,20 +313,10 @@ std::vector<char> changed_region(const Hex_mesh& before, const Hex_mesh& now, in
   std::unordered_set<std::size_t> old_hexes;
   for (const auto& hv : before.hexes) old_hexes.insert(key(before, hv));
   std::vector<char> in(now.points.size(), 0);
-  const std::vector<std::vector<std::uint32_t>> hexes_at = hexes_at_vertices(now);
-  std::vector<std::uint32_t> front;
   for (const auto& hv : now.hexes)
     if (!old_hexes.count(key(now, hv)))
-      for (const auto v : hv)
-        if (!in[v]) in[v] = 1, front.push_back(v);
-  for (int r = 0; r < rings; ++r) {
-    std::vector<std::uint32_t> next;
-    for (const auto v : front)
-      for (const auto h : hexes_at[v])
-        for (const auto w : now.hexes[h])
-          if (!in[w]) in[w] = 1, next.push_back(w);
-    front = std::move(next);
-  }
+      for (const auto v : hv) in[v] = 1;
+  grow_by_hex_rings(now, in, rings);
   return in;
 }
 

@@ -1,12 +1,12 @@
 #include "hexcmap/correction/remove.h"
 
-#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <utility>
 
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/hex_rings.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -73,13 +73,7 @@ void untangle_inverted(Hex_mesh& mesh, const Reference& reference) {
       for (const std::uint32_t v : mesh.hexes[h]) free[v] = 1;
     }
   if (inverted == 0) return;
-  for (int ring = 0; ring < untangle_rings; ++ring) {
-    std::vector<char> grown = free;
-    for (const auto& h : mesh.hexes)
-      if (std::any_of(h.begin(), h.end(), [&](std::uint32_t v) { return free[v] != 0; }))
-        for (const std::uint32_t v : h) grown[v] = 1;
-    free = std::move(grown);
-  }
+  grow_by_hex_rings(mesh, free, untangle_rings);
   std::vector<Vertex_role> role = detect_features(mesh).role;
   for (const auto& e : irregular_edges(mesh)) role[e[0]] = role[e[1]] = Vertex_role::corner;
   std::vector<char> fixed(mesh.points.size(), 0);

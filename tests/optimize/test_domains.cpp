@@ -12,6 +12,7 @@
 #include <set>
 
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -68,17 +69,8 @@ Reparam_result resampled(Hex_mesh mesh, std::size_t target = 0) {
 }
 
 std::set<std::uint32_t> boundary_vertices(const Hex_mesh& mesh) {
-  std::map<std::array<std::uint32_t, 4>, int> count;
-  for (const auto& h : mesh.hexes)
-    for (const auto& f : hex_faces_outward) {
-      std::array<std::uint32_t, 4> q{};
-      for (int m = 0; m < 4; ++m) q[m] = h[f[m]];
-      std::sort(q.begin(), q.end());
-      ++count[q];
-    }
   std::set<std::uint32_t> out;
-  for (const auto& [q, c] : count)
-    if (c == 1) out.insert(q.begin(), q.end());
+  for (const auto& q : boundary_quads(mesh)) out.insert(q.begin(), q.end());
   return out;
 }
 
