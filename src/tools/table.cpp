@@ -2,6 +2,8 @@
 // the rows of the paper's Table 1 from their JSON reports.
 #include "table.h"
 
+#include "cli.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -34,11 +36,7 @@ extern char** environ;
 namespace hexcmap::tools {
 namespace {
 
-using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
-
-/// The tool's exit codes (see the top of hexcmap.cpp).
-enum Exit : int { ok = 0, bad_input = 1, usage = 2, internal = 3, refused = 4 };
 
 constexpr int max_jobs = 256;
 
@@ -48,14 +46,6 @@ const std::vector<std::string> not_passed = {"--output", "--json", "--progress",
 
 /// The signals that end a run early (their children stopped, the folder removed).
 constexpr int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
-
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// The bytes of a file ("" when it cannot be read).
 std::string contents(const std::string& path) {
@@ -442,20 +432,6 @@ Json table_json(const std::vector<Run>& runs, const std::vector<std::string>& pa
     rows.push_back(std::move(row));
   }
   return {{"align_options", passed}, {"jobs", jobs}, {"seconds", seconds}, {"rows", std::move(rows)}};
-}
-
-/// A whole number in [lo, hi], in digits.
-CLI::Validator whole_in(int lo, int hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) -> std::string {
-        int v = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (ec != std::errc{} || end != text.data() + text.size())
-          return "not a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: " + text;
-        if (v < lo || v > hi) return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + text;
-        return {};
-      },
-      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 /// Gives `to` the validators of `from` (CLI11 lists them by index only, and

@@ -43,18 +43,6 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(x.hexes, y.hexes) << a << " vs " << b;
   }
 
-  /// `option` (with its value, if any) belongs to the greedy loop with the
-  /// geometry after each removal: with --order search, --geometry-once or
-  /// --no-optimize, align on `mesh` exits 2, names `flag` and writes nothing.
-  void expect_greedy_loop_only(const std::string& option, const std::string& flag, const std::string& mesh) const {
-    for (const std::string other : {"--order search", "--geometry-once", "--no-optimize"}) {
-      const Cli_run bad = run("align " + option + " " + other + " " + path(mesh) + " -o " + path("x.mesh"));
-      EXPECT_EQ(bad.status, 2) << other;
-      EXPECT_NE(bad.err.find(flag), std::string::npos) << bad.err;
-      EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << other;
-    }
-  }
-
   Cli_run run(const std::string& args) const {
     const std::string err = path("stderr.txt");
     const std::string cmd = std::string(HEXCMAP_EXE) + " " + args + " 2>" + err;

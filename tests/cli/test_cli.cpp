@@ -189,92 +189,33 @@ TEST_F(Cli, AlignRemovesAnOffsetPairAndTheWrittenMeshChecksOut) {
   EXPECT_NE(text.str().find("component"), std::string::npos);
 }
 
-TEST_F(Cli, AlignGeometryOnceKeepsEveryRemoval) {
-  // --geometry-once: one geometry step after all removals; on the pair it
-  // removes what the default (geometry after each removal) removes.
-  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
-  const Cli_run once = run("align --json --geometry-once " + path("pair.mesh") + " -o " + path("once.mesh"));
-  ASSERT_EQ(once.status, 0) << once.err;
-  const Cli_run each = run("align --json " + path("pair.mesh") + " -o " + path("each.mesh"));
-  ASSERT_EQ(each.status, 0) << each.err;
-  const auto a = nlohmann::json::parse(once.out), b = nlohmann::json::parse(each.out);
-  EXPECT_EQ(a["components_after"], 57);
-  EXPECT_EQ(a["candidates_removed"], b["candidates_removed"]);
-  EXPECT_EQ(a["inverted_after"], 0);
-}
-
-TEST_F(Cli, AlignRemovalSjFloorRollsBackAndSaysSo) {
-  // --removal-sj-floor above what any removal reaches: every removal is
-  // rolled back, the written mesh is the input, and the JSON counts them.
-  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
-  const Cli_run r = run("align --json --removal-sj-floor 0.99 " + path("pair.mesh") + " -o " + path("kept.mesh"));
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["candidates_removed"], 0);
-  EXPECT_GE(j["rolled_back"].get<int>(), 1);
-  EXPECT_EQ(j["components_after"], j["components_before"]);
-  EXPECT_NE(j["stopped"].get<std::string>().find("below 0.99"), std::string::npos) << j["stopped"];
-  expect_same_arrays("pair.mesh", "kept.mesh");
-  // Without it the same run removes candidates and reports none rolled back.
-  const Cli_run d = run("align --json " + path("pair.mesh") + " -o " + path("aligned.mesh"));
-  ASSERT_EQ(d.status, 0) << d.err;
-  EXPECT_EQ(nlohmann::json::parse(d.out)["rolled_back"], 0);
-  // The floor belongs to the greedy loop with the geometry after each removal.
-  expect_greedy_loop_only("--removal-sj-floor 0.5", "--removal-sj-floor", "pair.mesh");
-  // So does the region the geometry step moves.
-  expect_greedy_loop_only("--geometry-rings 3", "--geometry-rings", "pair.mesh");
-}
-
-TEST_F(Cli, AlignRetryStretchedKeepsARemovalTheFloorRollsBack) {
-  // On the pair with the floor at 0.5 every removal is rolled back; with
-  // --retry-stretched the first is done again with the stretched placement,
-  // meets the floor and is kept, and the JSON and the stopped line say so.
-  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
-  const std::string args = "align --json --no-refine --removal-sj-floor 0.5 " + path("pair.mesh");
-  const Cli_run plain = run(args + " -o " + path("plain.mesh"));
-  ASSERT_EQ(plain.status, 0) << plain.err;
-  const auto p = nlohmann::json::parse(plain.out);
-  EXPECT_EQ(p["candidates_removed"], 0);
-  EXPECT_EQ(p["kept_stretched"], 0);
-  const Cli_run r = run(args + " --retry-stretched -o " + path("stretched.mesh"));
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_GE(j["kept_stretched"].get<int>(), 1);
-  EXPECT_LT(j["components_after"].get<int>(), p["components_after"].get<int>());
-  EXPECT_GE(j["sj_after"]["min"].get<double>(), 0.5);
-  EXPECT_EQ(j["inverted_after"], 0);
-  EXPECT_TRUE(j["singularity_preserved"].get<bool>());
-  EXPECT_NE(j["stopped"].get<std::string>().find("kept with the stretched placement"), std::string::npos) << j["stopped"];
-  const Cli_run info = run("info --json " + path("stretched.mesh"));
-  ASSERT_EQ(info.status, 0) << info.err;
-  expect_greedy_loop_only("--retry-stretched", "--retry-stretched", "pair.mesh");
-}
-
-TEST_F(Cli, AlignNoPolishSkipsStepSevenAndSaysSo) {
-  // On this pair the polish moves vertices but cannot raise the minimum
-  // (0.468 either way): it is not kept, and the file is the one written
-  // with --no-polish, byte for byte.
-  ASSERT_EQ(run("generate pillow-pair 1 5 2 -o " + path("pair.mesh")).status, 0);
-  const std::string args = "align --json --no-refine -p 1 " + path("pair.mesh");
-  const Cli_run with = run(args + " -o " + path("with.mesh"));
-  const Cli_run without = run(args + " --no-polish -o " + path("without.mesh"));
-  ASSERT_EQ(with.status, 0) << with.err;
-  ASSERT_EQ(without.status, 0) << without.err;
-  const auto a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
-  ASSERT_TRUE(a["polished"].is_boolean());
-  EXPECT_FALSE(b["polished"].get<bool>());
-  EXPECT_GE(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
-  const auto slurp = [&](const std::string& f) {
-    std::ifstream in(path(f));
-    std::stringstream t;
-    t << in.rdbuf();
-    return t.str();
-  };
-  if (!a["polished"].get<bool>()) {
-    EXPECT_EQ(slurp("with.mesh"), slurp("without.mesh"));
-  } else {
-    EXPECT_GT(a["sj_after"]["min"].get<double>(), b["sj_after"]["min"].get<double>());
+TEST_F(Cli, AlignHelpListsAtMostFifteenOptionsByStage) {
+  // The stages' groups in data-flow order, each option once; the reading
+  // options are the tool's (hexcmap --help), given before or after the
+  // subcommand.
+  const Cli_run h = run("align --help");
+  ASSERT_EQ(h.status, 0) << h.err;
+  int options = 0;
+  std::istringstream lines(h.out);
+  std::vector<std::string> groups;
+  std::string option_lines;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  -", 0) == 0) ++options, option_lines += line + "\n";
+    if (!line.empty() && line.back() == ':' && line[0] != ' ') groups.push_back(line);
   }
+  EXPECT_LE(options, 15) << h.out;
+  EXPECT_EQ(groups, (std::vector<std::string>{"Positionals:", "Options:", "Removal:", "Geometry:", "Output:"})) << h.out;
+  for (const char* gone : {"--retry-stretched", "--removal-sj-floor", "--geometry-once", "--geometry-rings",
+                           "--no-refine", "--no-polish", "--beam", "--budget", "--max-input-mib"})
+    EXPECT_EQ(option_lines.find(gone), std::string::npos) << gone;
+  const Cli_run top = run("--help");
+  EXPECT_NE(top.out.find("--max-input-mib"), std::string::npos) << top.out;
+  ASSERT_EQ(run("generate grid 2 2 2 -o " + path("g.mesh")).status, 0);
+  EXPECT_EQ(run("--max-input-mib 1 info " + path("g.mesh")).status, 0);
+  EXPECT_EQ(run("info " + path("g.mesh") + " --max-input-mib 1").status, 0);
+  EXPECT_EQ(run("info --max-input-tokens 10 " + path("g.mesh")).status, 1);
+  EXPECT_EQ(run("align --retry-stretched " + path("g.mesh") + " -o " + path("x.mesh")).status, 2);
+  EXPECT_FALSE(fs::exists(path("x.mesh")));
 }
 
 TEST_F(Cli, AlignWithPZeroChangesNothingAndPIsMonotone) {

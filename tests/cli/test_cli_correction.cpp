@@ -32,8 +32,7 @@ TEST_F(Cli, AlignByCorrectionRemovesTheOffsetRotations) {
 
 TEST_F(Cli, CorrectionOptionsThatDoNotApplyAreRefused) {
   ASSERT_EQ(run("generate slab 10 3 5 -o " + path("s.mesh")).status, 0);
-  for (const std::string bad : {"--removal correction --order search", "--removal correction --geometry collapse",
-                                "--removal collapse --seed 3", "--removal sideways"}) {
+  for (const std::string bad : {"--removal correction --order search", "--removal collapse --seed 3", "--removal sideways"}) {
     const Cli_run r = run("align " + path("s.mesh") + " -o " + path("x.mesh") + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(path("x.mesh"))) << bad;
@@ -62,8 +61,8 @@ TEST_F(Cli, TheDefaultRemovalIsTheCorrectionAndFallsBackToTheCollapse) {
   bool said = false;
   for (const auto& w : k["warnings"]) said = said || w.get<std::string>().find("the collapse removal ran") != std::string::npos;
   EXPECT_TRUE(said) << k["warnings"];
-  // An option of the collapse steps asks for the collapse.
-  const Cli_run c = run("align --json --no-polish " + path("p.mesh") + " -o " + path("pc.mesh"));
+  // The search order is the collapse's: it asks for the collapse.
+  const Cli_run c = run("align --json --order search " + path("p.mesh") + " -o " + path("pc.mesh"));
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(nlohmann::json::parse(c.out)["removal"], "collapse");
 }

@@ -223,17 +223,17 @@ TEST_F(Cli, ReaderLimitsAreCheckedAndOverridable) {
 TEST_F(Cli, EveryNumericValueIsChecked) {
   ASSERT_EQ(run("generate pillow-pair 1 3 1 -o " + path("in.mesh")).status, 0);
   for (const std::string bad :
-       {"--alpha nan", "--alpha inf", "--alpha -5", "--removal-sj-floor nan", "--removal-sj-floor 2",
-        "--feature-angle nan", "--feature-angle -10", "--feature-angle 999", "-p -1", "-p 99999999999999999999",
-        "-p 1.5", "--beam 0", "--budget 0", "--target-hexes -1", "--target-hexes 0",
-        // accepted and ignored before: now refused
-        "--beam 2", "--budget 10", "--target-hexes 100 --no-refine"}) {
+       {"--alpha nan", "--alpha inf", "--alpha -5", "--feature-angle nan", "--feature-angle -10",
+        "--feature-angle 999", "-p -1", "-p 99999999999999999999", "-p 1.5", "--seed -1", "--target-hexes -1",
+        "--target-hexes 0",
+        // refused by the library (align_options_problem): an option where it does not apply
+        "--target-hexes 100 --no-optimize", "--removal collapse --seed 2", "--removal correction --order search"}) {
     const Cli_run r = run("align " + path("in.mesh") + " -o " + path("out.mesh") + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("out.mesh"))) << bad;
   }
   EXPECT_EQ(run("sheets --alpha nan " + path("in.mesh")).status, 2);
-  EXPECT_EQ(run("align --order search --beam 2 --budget 10 " + path("in.mesh") + " -o " + path("out.mesh")).status, 0);
+  EXPECT_EQ(run("align --order search " + path("in.mesh") + " -o " + path("out.mesh")).status, 0);
 }
 
 // ---- messages and exit codes -------------------------------------------------

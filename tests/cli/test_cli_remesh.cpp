@@ -44,27 +44,28 @@ TEST_F(Cli, RemeshTextReportAndBadArguments) {
 }
 
 TEST_F(Cli, AlignReportsBothGeometriesOnTheSameRemovals) {
+  // The collapse removal: the output is the re-parameterization, and the
+  // report gives the collapse geometry's numbers on the same removals.
   ASSERT_EQ(run("generate pillow-pair 3 3 1 -o " + path("p.mesh")).status, 0);
   const Cli_run re = run("align --json --removal collapse " + path("p.mesh") + " -o " + path("a.mesh"));
   ASSERT_EQ(re.status, 0) << re.err;
   const auto j = nlohmann::json::parse(re.out);
   ASSERT_TRUE(j.contains("reparameterization"));
   ASSERT_TRUE(j.contains("collapse_geometry"));
-  const Cli_run co = run("align --json --geometry collapse " + path("p.mesh") + " -o " + path("c.mesh"));
-  ASSERT_EQ(co.status, 0) << co.err;
-  const auto k = nlohmann::json::parse(co.out);
-  EXPECT_EQ(k["geometry"], "collapse");
-  EXPECT_FALSE(k.contains("reparameterization"));
-  // Same removals; the collapse geometry of the default run is the baseline's output.
-  EXPECT_EQ(j["components_after"], k["components_after"]);
-  EXPECT_EQ(j["collapse_geometry"]["hexes"], k["hexes_after"]);
+  EXPECT_EQ(j["geometry"], "reparameterization");
+  EXPECT_GT(j["collapse_geometry"]["hexes"].get<int>(), 0);
+  EXPECT_EQ(j["collapse_geometry"]["inverted"], 0);
   EXPECT_TRUE(j["singularity_preserved"].get<bool>());
-  if (j["geometry"] == "reparameterization") {
-    EXPECT_LE(std::abs(j["hexes_after"].get<double>() - j["hexes_before"].get<double>()),
-              0.1 * j["hexes_before"].get<double>());
-  }
-  EXPECT_EQ(run("align --geometry reparameterization --no-optimize " + path("p.mesh") + " -o " + path("x.mesh")).status,
-            2);
+  EXPECT_LE(std::abs(j["hexes_after"].get<double>() - j["hexes_before"].get<double>()),
+            0.1 * j["hexes_before"].get<double>());
+  // Without the geometry stages there is no re-parameterization, and no
+  // hex count to aim at.
+  const Cli_run raw = run("align --json --removal collapse --no-optimize " + path("p.mesh") + " -o " + path("r.mesh"));
+  ASSERT_EQ(raw.status, 0) << raw.err;
+  const auto k = nlohmann::json::parse(raw.out);
+  EXPECT_FALSE(k.contains("reparameterization"));
+  EXPECT_EQ(k["components_after"], j["components_after"]);
+  EXPECT_EQ(run("align --target-hexes 500 --no-optimize " + path("p.mesh") + " -o " + path("x.mesh")).status, 2);
   EXPECT_FALSE(std::filesystem::exists(path("x.mesh")));
 }
 

@@ -187,7 +187,7 @@ TEST_F(CliTable, BadArgumentsAreUsageErrorsBeforeAnyRow) {
   const std::string mesh = path("column.mesh");
   for (const std::string bad : {"-j 0", "-j -1", "-j x", "-j 100000", "-j", "--json --csv", "--csv --markdown",
                                 "--no-such-option", "-p x", "--order sideways", "--target-hexes 0",
-                                "--beam 3" /* refused by align itself: --order search only */}) {
+                                "--removal collapse --seed 3" /* refused by align itself: a correction option */}) {
     const Cli_run r = run("table " + mesh + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << bad << ": " << r.out;

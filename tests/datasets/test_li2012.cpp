@@ -213,31 +213,6 @@ TEST(Li2012Align, GreedyCollapseAlignmentKeepsStructureAndGeometry) {
   }
 }
 
-// Sculpture-A greedy with --retry-stretched: the sixth removal (width 20),
-// rolled back by default, is kept with the stretched placement: 18
-// components, the reference trace's greedy count, with no hex inverted and
-// the Hausdorff target met; but the hexes beside the ramp of its merged
-// surface are sheared, and the scaled Jacobian minimum (0.108) misses 0.25
-// (README, limits).
-TEST(Li2012Align, SculptureAGreedyWithStretchedRetryReaches18) {
-  const char* root = std::getenv("HEXCMAP_DATASETS");
-  if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
-  const Hex_mesh mesh = io::read_mesh(li2012_file(root, "sculpture/sculpture-A.mesh").string());
-  Align_options o;
-  o.retry_stretched = true;
-  Hex_mesh out;
-  const Align_report a = align(mesh, out, o);
-  EXPECT_EQ(a.components_after, 18u);
-  EXPECT_EQ(a.kept_stretched, 1u);
-  EXPECT_EQ(a.rolled_back, 0u);
-  EXPECT_TRUE(a.singularity_preserved);
-  EXPECT_TRUE(a.components_confirmed);
-  EXPECT_EQ(a.sj_after.inverted, 0u);
-  EXPECT_GT(a.sj_after.min, 0.05);
-  EXPECT_GE(a.sj_after.mean, 0.85);
-  EXPECT_LE(a.hausdorff_ratio, 0.01);
-}
-
 // --order search, end to end, meets every geometry target with at most the
 // paper's components and no more than greedy's (Joint 63, Sculpture-A 18).
 // Sculpture-A: 16, with the sheet splits of step 2b.  Joint: the search's

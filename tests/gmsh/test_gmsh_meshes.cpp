@@ -239,13 +239,14 @@ TEST_F(Gmsh, OGridAroundAHoleIsOnePeriodicComponentCutTwice) {
     }
   }
 
-  // One removal (-p 1, no refinement): half the ring, 2N hex sheets of M x L
+  // One removal by collapse (-p 1): half the ring, 2N hex sheets of M x L
   // hexes, goes; the component count stays 1 and the singular curves stay.
-  const json al = cli("align " + m + " -p 1 --no-refine -o " + (dir_ / "aligned.mesh").string());
+  const json al = cli("align " + m + " -p 1 --removal collapse -o " + (dir_ / "aligned.mesh").string());
   EXPECT_EQ(al["candidates_at_start"], 2);
   EXPECT_EQ(al["candidates_removed"], 1);
   EXPECT_EQ(al["hexes_after_removals"], 4 * N * M * L - 2 * N * M * L);
-  EXPECT_EQ(al["hexes_after"], 4 * N * M * L - 2 * N * M * L);
+  // The re-parameterization then re-meshes it with the input's hex count.
+  EXPECT_NEAR(al["hexes_after"].get<double>(), 4 * N * M * L, 0.1 * 4 * N * M * L);
   EXPECT_EQ(al["components_before"], 1);
   EXPECT_EQ(al["components_after"], 1);
   EXPECT_TRUE(al["singularity_preserved"].get<bool>());

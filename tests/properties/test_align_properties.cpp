@@ -1,8 +1,9 @@
 // RapidCheck properties of the whole alignment job (align/align.h) on
 // generated meshes under random rigid motions and relabelings: the output
 // always passes its own checks, never has more components than the input,
-// the offset pillow pair is aligned with the geometry targets met, and a
-// removal rolled back after the geometry step leaves the input untouched.
+// the offset pillow pair is aligned with the geometry targets met, and the
+// collapse geometry's polish only ever raises the minimum; the geometry
+// after a greedy collapse moves only the region the collapse changed.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -120,60 +121,6 @@ RC_GTEST_PROP(AlignProperties, OffsetPillowPairIsAlignedWithGoodGeometry, ()) {
   RC_ASSERT(r.hausdorff_ratio <= 0.01);
 }
 
-RC_GTEST_PROP(AlignProperties, RemovalsBelowTheSjFloorAreRolledBack, ()) {
-  // Align_options::removal_sj_floor: a removal whose geometry step leaves
-  // the scaled Jacobian min below the floor is rolled back (the map rebuilt
-  // from its arrays).  Above every removal's result (0.99) nothing is kept;
-  // whenever nothing is kept the output is the input, array for array, and
-  // whatever is kept meets the floor.
-  const Hex_mesh m = moved_narrow_pair();
-  Align_options o;
-  o.removal_sj_floor = *rc::gen::element(0.3, 0.5, 0.99);
-  Hex_mesh out;
-  const Align_report r = align(m, out, o);
-  RC_ASSERT(r.singularity_preserved);
-  RC_ASSERT(r.components_confirmed);
-  RC_ASSERT(r.sj_after.inverted == 0u);
-  if (o.removal_sj_floor > 0.9) RC_ASSERT(r.candidates_removed == 0u);
-  RC_ASSERT(r.rolled_back > 0u || r.candidates_removed > 0u);
-  if (r.rolled_back > 0u) RC_ASSERT(r.stopped.find("rolled back") != std::string::npos);
-  if (r.candidates_removed == 0u) {
-    RC_ASSERT(r.components_after == r.components_before);
-    RC_ASSERT(out.hexes == m.hexes);
-    RC_ASSERT(out.points == m.points);
-  } else {
-    RC_ASSERT(r.sheets_split > 0u || r.sj_after.min >= o.removal_sj_floor);
-  }
-}
-
-RC_GTEST_PROP(AlignProperties, StretchedRetriesKeepEveryInvariant, ()) {
-  // Align_options::retry_stretched: a removal that misses the floor is done
-  // again with the stretched placement before it is rolled back.  Whatever
-  // is kept, either way, keeps the singularity structure and the floor; a
-  // removal kept on its retry is counted and said; where none is, the run
-  // is the run without retries, array for array.
-  const Hex_mesh m = moved_narrow_pair();
-  Align_options o;
-  o.removal_sj_floor = *rc::gen::element(0.3, 0.5);
-  o.refine = false;  // the floor is then checked on the result itself
-  Hex_mesh plain_out, out;
-  const Align_report plain = align(m, plain_out, o);
-  o.retry_stretched = true;
-  const Align_report r = align(m, out, o);
-  RC_ASSERT(r.singularity_preserved);
-  RC_ASSERT(r.components_confirmed);
-  RC_ASSERT(r.sj_after.inverted == 0u);
-  RC_ASSERT(r.kept_stretched <= r.candidates_removed);
-  if (r.kept_stretched > 0u) RC_ASSERT(r.stopped.find("stretched placement") != std::string::npos);
-  if (r.candidates_removed > 0u) RC_ASSERT(r.sj_after.min >= o.removal_sj_floor);
-  RC_ASSERT(plain.kept_stretched == 0u);
-  RC_TAG(r.kept_stretched > 0u ? "a removal kept stretched" : "none kept stretched");
-  if (r.kept_stretched == 0u) {
-    RC_ASSERT(out.hexes == plain_out.hexes);
-    RC_ASSERT(out.points == plain_out.points);
-  }
-}
-
 RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   // Align_options::polish (step 3c) runs after the removals: the removals
   // are those of the run without it; its result is kept only when it
@@ -184,7 +131,7 @@ RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   Align_options o;
   o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
   o.max_removals = *rc::gen::inRange<std::size_t>(1, 3);
-  o.check_each_removal = *rc::gen::arbitrary<bool>();
+  o.search = *rc::gen::arbitrary<bool>();  // the greedy loop's geometry after each removal, or once
   o.refine = false;
   o.polish = false;
   Hex_mesh plain_out, out;
@@ -208,33 +155,32 @@ RC_GTEST_PROP(AlignProperties, PolishOnlyEverRaisesTheMinimum, ()) {
   }
 }
 
-RC_GTEST_PROP(AlignProperties, TheGeometryStepMovesOnlyTheRegionTheRemovalChanged, ()) {
-  // Align_options::geometry_rings: after one removal, the vertices farther
-  // than that many rings of hexes from every hex the collapse changed keep
-  // the points the collapse left them at; the removal and the hexes are
-  // those of the run without the geometry step.
-  const Hex_mesh m = moved_narrow_pair();
+TEST(Align, TheGeometryStepMovesOnlyTheRegionTheRemovalChanged) {
+  // After one greedy collapse, the vertices farther than
+  // collapse_geometry_rings rings of hexes from every hex the collapse
+  // changed keep the points the collapse left them at; the removal and the
+  // hexes are those of the run without the geometry.  The pair is tall
+  // enough that the region is not the whole mesh.
+  const Hex_mesh m = generate::offset_pillow_pair(1, 30, 1);
   Align_options o;
   o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
   o.max_removals = 1;
   o.refine = false;
   o.polish = false;
-  o.geometry_rings = *rc::gen::inRange(0, 3);
   Align_options raw = o;
   raw.optimize = false;
-  raw.geometry_rings = Align_options{}.geometry_rings;  // no geometry step: the rings do not apply
   Hex_mesh collapsed, out;
   const Align_report c = align(m, collapsed, raw);
   const Align_report r = align(m, out, o);
-  RC_PRE(r.candidates_removed == 1u);
-  RC_ASSERT(c.candidates_removed == 1u);
-  RC_ASSERT(out.hexes == collapsed.hexes);
-  RC_ASSERT(r.singularity_preserved);
-  RC_ASSERT(r.sj_after.inverted == 0u);
-  const std::vector<char> region = within_rings_of_new_hexes(m, collapsed, o.geometry_rings);
-  RC_ASSERT(moved_outside(out, collapsed, region) == 0u);
-  RC_TAG(std::count(region.begin(), region.end(), 1) < static_cast<long>(region.size()) ? "some vertices held"
-                                                                                      : "every vertex free");
+  ASSERT_EQ(c.candidates_removed, 1u);
+  ASSERT_EQ(r.candidates_removed, 1u);
+  EXPECT_EQ(out.hexes, collapsed.hexes);
+  EXPECT_TRUE(r.singularity_preserved);
+  EXPECT_EQ(r.sj_after.inverted, 0u);
+  const std::vector<char> region = within_rings_of_new_hexes(m, collapsed, collapse_geometry_rings);
+  EXPECT_LT(std::count(region.begin(), region.end(), 1), static_cast<long>(region.size()));
+  EXPECT_EQ(moved_outside(out, collapsed, region), 0u);
+  EXPECT_GT(moved_outside(out, collapsed, std::vector<char>(region.size(), 0)), 0u);  // the geometry moved some
 }
 
 TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
@@ -247,7 +193,6 @@ TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
   EXPECT_NE(problem([](Align_options& o) { o.alpha = std::nan(""); }), "");
   EXPECT_NE(problem([](Align_options& o) { o.alpha = -5; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.feature_angle = 999; }), "");
-  EXPECT_NE(problem([](Align_options& o) { o.removal_sj_floor = std::nan(""); }), "");
   EXPECT_NE(problem([](Align_options& o) { o.beam_width = 0; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.beam_width = 3; }), "");  // without search
   EXPECT_EQ(problem([](Align_options& o) { o.beam_width = 3, o.search = true; }), "");
@@ -257,54 +202,14 @@ TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
             "");
   // The re-parameterization's count: target_hexes applies without refine.
   EXPECT_EQ(problem([](Align_options& o) { o.target_hexes = 10, o.refine = false; }), "");
-  EXPECT_NE(problem([](Align_options& o) { o.retry_stretched = true, o.search = true; }), "");
-  EXPECT_NE(problem([](Align_options& o) { o.geometry_rings = 3, o.optimize = false; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.target_hexes = 10, o.optimize = false; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.search = true, o.removal = Align_removal::correction; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.seed = 1, o.removal = Align_removal::collapse; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.hausdorff_target = -1; }), "");
   Align_options bad;
   bad.alpha = std::numeric_limits<double>::infinity();
   Hex_mesh out;
   EXPECT_THROW(align(generate::grid(1, 1, 1), out, bad), std::invalid_argument);
-}
-
-TEST(Align, TheGeometryStepMovesEveryVertexWithNegativeRings) {
-  // The same pair with geometry_rings -1 moves vertices outside the region
-  // of 0 rings, which with 0 rings stay: the region is what holds them.
-  const Hex_mesh m = generate::offset_pillow_pair(2, 7, 2);
-  Align_options o;
-  o.geometry = Align_geometry::collapse;  // the collapse geometry's own steps
-  o.max_removals = 1;
-  o.refine = false;
-  o.polish = false;
-  Align_options raw = o;
-  raw.optimize = false;
-  Hex_mesh collapsed, held, free;
-  ASSERT_EQ(align(m, collapsed, raw).candidates_removed, 1u);
-  o.geometry_rings = 0;
-  ASSERT_EQ(align(m, held, o).candidates_removed, 1u);
-  o.geometry_rings = -1;
-  ASSERT_EQ(align(m, free, o).candidates_removed, 1u);
-  const std::vector<char> region = within_rings_of_new_hexes(m, collapsed, 0);
-  EXPECT_LT(std::count(region.begin(), region.end(), 1), static_cast<long>(region.size()));
-  EXPECT_EQ(moved_outside(held, collapsed, region), 0u);
-  EXPECT_GT(moved_outside(free, collapsed, region), 0u);
-}
-
-TEST(Align, GeometryAfterEachRemovalKeepsTheRemovalsItUntangles) {
-  // On the pair every removal can be untangled: restoring the geometry
-  // after each one (the default) and once at the end remove the same
-  // candidates, and neither leaves a hex inverted.
-  const Hex_mesh m = generate::offset_pillow_pair(1, 5, 2);
-  Hex_mesh each_out, once_out;
-  const Align_report each = align(m, each_out);
-  Align_options once;
-  once.check_each_removal = false;
-  const Align_report at_end = align(m, once_out, once);
-  EXPECT_EQ(each.candidates_removed, at_end.candidates_removed);
-  EXPECT_EQ(each.components_after, 57u);
-  EXPECT_EQ(at_end.components_after, 57u);
-  EXPECT_EQ(each.sj_after.inverted, 0u);
-  EXPECT_EQ(at_end.sj_after.inverted, 0u);
-  EXPECT_EQ(each.stopped.find("rolled back"), std::string::npos) << each.stopped;
-  EXPECT_TRUE(each.singularity_preserved);
 }
 
 }  // namespace
