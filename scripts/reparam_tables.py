@@ -5,7 +5,7 @@ from hexcmap's JSON.
 Runs `hexcmap remesh --json` and `hexcmap align --json` (both removals) on
 the meshes of Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and
 keeps each JSON in --cache (a run whose JSON is there already is not run
-again); --only remesh|align|correction|domains prints one table:
+again); --only remesh|align|search|correction|domains prints one table:
 
   scripts/reparam_tables.py --hexcmap build/hexcmap --cache /tmp/reparam-json
 """
@@ -20,6 +20,7 @@ REMESH = ["bone", "double torus", "ellipsoid", "fandisk", "fertility", "hanger",
           "rockerarm", "rod", "sculpture", "sculpture/sculpture-B.mesh"]
 ALIGN = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
 CORRECTION = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture", "rockerarm", "fertility"]
+SEARCH = ["fandisk", "bone", "rod", "hanger", "joint", "sculpture"]
 
 
 def mesh_file(datasets, name):
@@ -51,7 +52,7 @@ def main():
     p.add_argument("--hexcmap", default="build/hexcmap")
     p.add_argument("--datasets", default=os.environ.get("HEXCMAP_DATASETS"))
     p.add_argument("--cache", required=True)
-    p.add_argument("--only", choices=["remesh", "align", "correction", "domains"])
+    p.add_argument("--only", choices=["remesh", "align", "search", "correction", "domains"])
     args = p.parse_args()
     if not args.datasets:
         sys.exit("set HEXCMAP_DATASETS or give --datasets")
@@ -60,6 +61,8 @@ def main():
         remesh_table(args)
     if args.only in (None, "align"):
         align_table(args)
+    if args.only in (None, "search"):
+        search_table(args)
     if args.only in (None, "correction"):
         correction_table(args)
     if args.only in (None, "domains"):
@@ -94,6 +97,21 @@ def align_table(args):
               f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {c['hausdorff_ratio']:.4f} / "
               f"{j['hausdorff_ratio']:.4f} | {j['inverted_after']} | {j['seconds']:.0f} "
               f"({j['stage_seconds']['reparameterization']:.1f}) |")
+    print()
+
+
+def search_table(args):
+    """`align --order search` (the collapse removal over a beam of removal orders)."""
+    print("| mesh | components | collapse geometry: hexes; SJ min / mean; inverted; Hausdorff | output: hexes; SJ min / mean; Hausdorff | seconds | stopped |")
+    print("|---|---|---|---|---|---|")
+    for name in SEARCH:
+        j = run(args, args.cache, "align-search-" + name.replace(" ", "_"),
+                ["align", mesh_file(args.datasets, name), "--order", "search"])
+        c = j["collapse_geometry"]
+        print(f"| {name} | {j['components_before']} → {j['components_after']} | {c['hexes']}; {c['sj']['min']:.3f} / "
+              f"{c['sj']['mean']:.3f}; {c['inverted']}; {c['hausdorff_ratio']:.4f} | {j['hexes_after']}; "
+              f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f}; {j['hausdorff_ratio']:.4f} | "
+              f"{j['seconds']:.0f} | {j['stopped']} |")
     print()
 
 

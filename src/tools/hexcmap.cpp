@@ -362,7 +362,7 @@ int run_on_mesh(const Reading& rd, const std::string& out, Analysis_commands& an
   const std::string& in = rd.in;
   try {
     Loaded l = load(in, rd.limits);
-    split_if_asked(rd, l, "", al.cmd->parsed());
+    split_if_asked(rd, l, "", al.cmd->parsed() || an.convert->parsed());
     if (*vw.cmd) return run_view(vw, rd, l, out);
     const bool show = rd.progress || l.mesh.hexes.size() > 200000;
     const auto t0 = std::chrono::steady_clock::now();

@@ -498,6 +498,13 @@ Table_command::Table_command(CLI::App& app, CLI::App& align) {
 
 int Table_command::run() const {
   std::vector<std::string> passed;
+  // The tool's reading options given (before or after `table`) go to each align too.
+  for (const CLI::Option* o : command_->get_parent()->get_options()) {
+    if (o->get_group() != "Reading" || o->count() == 0) continue;
+    passed.push_back("--" + o->get_lnames().front());
+    if (o->get_expected_max() != 0)
+      for (const auto& v : o->reduced_results()) passed.push_back(v);
+  }
   for (const Passed_option& p : passed_) {
     if (p.option->count() == 0) continue;
     passed.push_back(p.name);

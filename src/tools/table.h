@@ -24,7 +24,8 @@ class Table_command {
   /// --json, --progress, --paraview and --force) becomes an option of `table`
   /// with the same names, help text and validators, passed to each align as
   /// given, so that the two commands never drift apart (an align option named
-  /// like one of table's own, -j, -q, --csv, ..., is left out).
+  /// like one of table's own, -j, -q, --csv, ..., is left out).  The
+  /// options of `app` in group "Reading" that were given are passed too.
   /// \pre `align` is the `align` subcommand of `app`, with all its options added.
   Table_command(CLI::App& app, CLI::App& align);
   Table_command(const Table_command&) = delete;

@@ -312,6 +312,9 @@ TEST_F(Cli, SplitNonmanifoldReadsAPinchedEdgeAsTwo) {
       EXPECT_EQ(j["components"], 2);
     }
   }
+  const Cli_run c = run("convert --split-nonmanifold " + path("pinched.mesh") + " " + path("split.mesh"));
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.err.find("warning"), std::string::npos) << c.err;  // the file differs from its input: say why
   const Cli_run a = run("align --split-nonmanifold " + path("pinched.mesh") + " -o " + path("out.mesh"));
   EXPECT_EQ(a.status, 0) << a.err;
   EXPECT_NE(a.err.find("warning"), std::string::npos) << a.err;

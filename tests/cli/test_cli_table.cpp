@@ -162,6 +162,19 @@ TEST_F(CliTable, AlignOptionsArePassedThrough) {
   expect_row_is_align(j["rows"][0], Json::parse(a.out));
 }
 
+TEST_F(CliTable, TheReadingOptionsArePassedToEachAlign) {
+  // The tool's reading options, before or after `table`: a limit the mesh
+  // exceeds fails its align as it fails align alone.
+  for (const std::string args : {"--max-input-tokens 10 table --json ", "table --json --max-input-tokens 10 "}) {
+    const Cli_run t = run(args + path("pair.mesh"));
+    EXPECT_EQ(t.status, 1) << args << t.err;
+    const Json j = Json::parse(t.out);
+    EXPECT_EQ(j["align_options"], Json::array({"--max-input-tokens", "10"})) << args;
+    EXPECT_NE(j["rows"][0]["error"].get<std::string>().find("--max-input-tokens"), std::string::npos) << j["rows"][0];
+  }
+  expect_nothing_left();
+}
+
 TEST_F(CliTable, PaperRowsGoUnderTheModelsOfTable1) {
   ASSERT_EQ(run("generate column 5 2 3 -o " + path("Rod.mesh")).status, 0);  // named as a model of Table 1
   const std::string meshes = " " + path("Rod.mesh") + " " + path("column.mesh");
