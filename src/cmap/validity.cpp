@@ -5,8 +5,9 @@
 #include <sstream>
 #include <vector>
 
-#include "hexcmap/cmap/topology.h"
+#include "hexcmap/cmap/edge_ring.h"
 #include "hexcmap/cmap/local_hex.h"
+#include "hexcmap/cmap/topology.h"
 
 namespace hexcmap {
 namespace {
@@ -31,21 +32,11 @@ Star_counts star_counts(const Hex_map& map) {
   const auto edge_mark = m.get_new_mark(), face_mark = m.get_new_mark();
   for (auto it = m.darts().begin(), end = m.darts().end(); it != end; ++it) {
     if (!m.is_marked(it, edge_mark)) {
-      // The edge orbit <beta2, beta3>: rewind to a 3-free side, then turn.
-      Dart_const start = it;
-      for (Dart_const x = it; !m.is_free(x, 3);) {
-        x = m.beta(x, 3, 2);
-        if (x == Dart_const(it)) break;
-        start = x;
-      }
-      for (Dart_const x = start;;) {
+      // The edge orbit <beta2, beta3>: each dart of the ring and its beta2.
+      for_each_around_edge(m, Dart_const(it), [&](Dart_const x) {
         m.mark(x, edge_mark);
-        const Dart_const y = m.beta(x, 2);
-        m.mark(y, edge_mark);
-        if (m.is_free(y, 3)) break;
-        x = m.beta(y, 3);
-        if (x == start) break;
-      }
+        m.mark(m.beta(x, 2), edge_mark);
+      });
       ++s.cells.edges;
       ++s.link_euler[vertex_id(m, it)];
       ++s.link_euler[vertex_id(m, m.beta(it, 1))];

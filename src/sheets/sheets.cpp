@@ -5,6 +5,8 @@
 #include <set>
 #include <unordered_map>
 
+#include "hexcmap/cmap/edge_ring.h"
+
 namespace hexcmap {
 namespace {
 
@@ -39,20 +41,8 @@ bool walk_class(Lcc& m, Dart d, std::unordered_map<const void*, int>& sign, Visi
 /// The darts around the edge of d with d's origin, one per hex, from a
 /// boundary side when the edge is on the boundary.
 std::vector<Dart> ring(Lcc& m, Dart d) {
-  Dart start = d;
-  for (Dart x = d; !m.is_free(x, 3);) {
-    x = m.beta(x, 3, 2);
-    if (x == d) break;
-    start = x;
-  }
   std::vector<Dart> r;
-  for (Dart x = start;;) {
-    r.push_back(x);
-    const Dart y = m.beta(x, 2);
-    if (m.is_free(y, 3)) break;
-    x = m.beta(y, 3);
-    if (x == start) break;
-  }
+  for_each_around_edge(m, d, [&](Dart x) { r.push_back(x); });
   return r;
 }
 

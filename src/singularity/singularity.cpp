@@ -1,5 +1,6 @@
 #include "hexcmap/singularity/singularity.h"
 
+#include "hexcmap/cmap/edge_ring.h"
 #include "hexcmap/cmap/hex_index.h"
 
 #include <algorithm>
@@ -9,21 +10,8 @@
 namespace hexcmap {
 
 Edge_valence edge_valence(const Lcc& m, Dart_const d) {
-  // x -> beta3(beta2(x)) keeps the origin and steps to the next hex.
-  Edge_valence e{1, false};
-  Dart_const x = d;
-  for (;;) {
-    const Dart_const y = m.beta(x, 2);
-    if (m.is_free(y, 3)) {
-      e.boundary = true;
-      break;
-    }
-    x = m.beta(y, 3);
-    if (x == d) return e;
-    ++e.valence;
-  }
-  // Boundary: count the hexes on the other side of d as well.
-  for (x = d; !m.is_free(x, 3); ++e.valence) x = m.beta(x, 3, 2);
+  Edge_valence e{0, false};
+  e.boundary = for_each_around_edge(m, d, [&](Dart_const) { ++e.valence; });
   return e;
 }
 
