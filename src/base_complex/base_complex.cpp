@@ -252,6 +252,197 @@ std::array<std::vector<Dart>, 6> block_sides(const Base_complex& bc, Hex_map& h,
   return sides;
 }
 
+
+/// The separation surfaces (Algorithm 1): from every interior quad
+/// at an irregular edge of `s`, traced straight (separation bits in flags).
+void mark_separation_surfaces(const Index_view& g, const Lcc& m, const Singularity_structure& s,
+                              std::vector<std::uint8_t>& flags) {
+  std::vector<Idx> queue;
+  for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
+    for (const Dart d : s.graph[*e].darts)
+      for (const Idx x : around_edge(g, index_of(m, d)))
+        for (const Idx q : {x, Index_view::b2(x)})
+          if (!g.free3(q)) mark_quad(g, flags, q, separation, queue);
+  trace_surface(g, flags, queue, separation);
+}
+
+/// One reading of every class of hexes (`first`: a hex of each; `class_size`:
+/// its hexes) as a block:
+/// fills bc.blocks, bc.hex_block and the corner frames (index form).
+/// Returns "" or why the class `failed_class` is no grid (read_block).
+std::string read_blocks(const Index_view& g, std::size_t nh, const std::vector<std::uint32_t>& first,
+                        const std::vector<std::uint32_t>& hex_class, const std::vector<std::size_t>& class_size,
+                        Base_complex& bc, std::vector<std::array<Idx, 8>>& corners, std::uint32_t& failed_class) {
+  const std::size_t classes = first.size();
+  bc.hex_block.assign(nh, unassigned);
+  bc.blocks.clear();
+  corners.clear();
+  std::string failure;
+  for (std::uint32_t c = 0; c < classes && failure.empty(); ++c) {
+    Block block;
+    std::array<Idx, 8> corner{};
+    block.component = bc.hex_component[first[c]];
+    failure = read_block(g, bc.quad_flags, 24 * first[c], c, hex_class, class_size[c],
+                         static_cast<std::uint32_t>(bc.blocks.size()), bc.hex_block, block.size, corner);
+    if (failure.empty()) bc.blocks.push_back(block), corners.push_back(corner);
+    else failed_class = c;
+  }
+  return failure;
+}
+
+/// The cut rule (base_complex.h): two cuts along the first periodic
+/// direction of hex `hex`, whose class of `class_size` hexes is periodic.
+/// False, with bc.error set, when no cut can be made.
+bool cut_periodic_class(const Index_view& g, std::uint32_t hex, std::size_t class_size, Base_complex& bc) {
+  auto& flags = bc.quad_flags;
+  std::vector<Idx> queue;
+  const Idx f0 = 24 * hex;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Walk w = walk(g, flags, f0, positive(axis), static_cast<int>(class_size));
+    if (!w.closed) continue;
+    const int period = w.steps;
+    if (period < 2) {
+      bc.error = "component of hex " + std::to_string(hex) + " is periodic with period 1: cannot cut";
+      return false;
+    }
+    Idx x = f0;
+    for (int step = 0; step < period; ++step) {
+      // A cut whose quad the first one's trace already took is not a
+      // second surface (a tube closed up turned: its steps 0 and L/2 are
+      // one cross-section); cut_surfaces counts the distinct ones.
+      if ((step == 0 || step == period / 2) && !(flags[g.side(g.side_dart(x, positive(axis)))] & cut)) {
+        mark_quad(g, flags, g.side_dart(x, positive(axis)), cut, queue);
+        trace_surface(g, flags, queue, cut);
+        ++bc.cut_surfaces;
+      }
+      x = g.neighbour_frame(x, positive(axis));
+    }
+    return true;
+  }
+  bc.error = "component of hex " + std::to_string(hex) + " is not a topological cube and has no periodic direction";
+  return false;
+}
+
+/// The blocks (Algorithm 1), with cuts where a class is periodic,
+/// read again after each cut.  `first` and `hex_class`: the components'
+/// first hexes and the hexes' components.  False, with bc.error set, when
+/// a class is neither a grid nor periodic, or cannot be cut.
+bool read_blocks_with_cuts(const Index_view& g, std::size_t nh, std::vector<std::uint32_t>& first,
+                           std::vector<std::uint32_t>& hex_class, Base_complex& bc,
+                           std::vector<std::array<Idx, 8>>& corners) {
+  for (int round = 0;; ++round) {
+    if (round > 0) {
+      first.clear();
+      flood(g, nh, bc.quad_flags, separation | boundary | cut, hex_class, &first);
+    }
+    std::vector<std::size_t> class_size(first.size(), 0);
+    for (auto c : hex_class) ++class_size[c];
+    std::uint32_t failed_class = 0;
+    const std::string failure = read_blocks(g, nh, first, hex_class, class_size, bc, corners, failed_class);
+    if (failure.empty()) return true;
+    if (failure != "periodic" || round >= 64) {
+      bc.error = "component of hex " + std::to_string(first[failed_class]) +
+                 " is not a topological cube (" + failure + ")";
+      return false;
+    }
+    if (!cut_periodic_class(g, first[failed_class], class_size[failed_class], bc)) return false;
+  }
+}
+
+/// B's gluing, dart by dart: B dart 24 b + s stands for the H dart
+/// of slot s in the corner hex of b at s's origin corner (h_dart).  Its
+/// beta3 is found through H: the H dart across its quad, turned back to
+/// the same corner (beta3 then beta1), is the H dart of B dart
+/// beta1(beta3(24 b + s)).  False, with bc.error set, at a T-junction or
+/// a slot that meets no block corner.
+bool glue_blocks(const Index_view& g, Lcc& m, std::size_t nh, const std::vector<std::array<Idx, 8>>& corners,
+                 Base_complex& bc, std::vector<std::uint32_t>& b_beta3) {
+  const std::size_t nb = bc.blocks.size();
+  auto h_dart_index = [&](std::uint32_t x) {
+    const int s = static_cast<int>(x % 24);
+    return index_of(m, dart_at_slot(m, bc.blocks[x / 24].corner_frames[local_hex::origin(s)], s));
+  };
+  std::vector<std::uint32_t> b_dart_of(24 * nh, unassigned);
+  for (std::uint32_t x = 0; x < 24 * nb; ++x) b_dart_of[h_dart_index(x)] = x;
+  std::vector<std::uint32_t> side_owner(6 * nh, unassigned);
+  std::vector<std::array<std::vector<Idx>, 6>> sides(nb);
+  for (std::uint32_t b = 0; b < nb; ++b) {
+    sides[b] = block_side_quads(g, corners[b][0], bc.blocks[b].size);
+    for (int f = 0; f < 6; ++f)
+      for (const Idx q : sides[b][f]) side_owner[g.side(q)] = 6 * b + f;
+  }
+  for (std::uint32_t b = 0; b < nb; ++b)
+    for (int f = 0; f < 6; ++f) {
+      const auto& quads = sides[b][f];
+      std::uint32_t other = unassigned;
+      for (std::size_t i = 0; i < quads.size(); ++i) {
+        const std::uint32_t o = g.free3(quads[i]) ? unassigned : side_owner[g.side(g.b3(quads[i]))];
+        if (i == 0) other = o;
+        else if (o != other) {
+          bc.error = "face " + std::to_string(f) + " of block " + std::to_string(b) +
+                     " meets more than one block face (a T-junction)";
+          return false;
+        }
+      }
+    }
+  b_beta3.assign(24 * nb, unassigned);
+  for (std::uint32_t x = 0; x < 24 * nb; ++x) {
+    const Idx d = h_dart_index(x);
+    if (g.free3(d)) continue;
+    const std::uint32_t across = b_dart_of[g.b1(g.b3(d))];
+    if (across == unassigned) {
+      bc.error = "slot " + std::to_string(x % 24) + " of block " + std::to_string(x / 24) +
+                 " meets no block corner across its face";
+      return false;
+    }
+    b_beta3[x] = Index_view::b0(across);
+  }
+  return true;
+}
+
+/// B's nodes: the block corners joined across the glued darts (first seen,
+/// first numbered), each at one mesh vertex (bc.node_vertex); the blocks
+/// as hexes on them.  False, with bc.error set, when a node lies at two
+/// mesh vertices.
+bool number_nodes(Hex_map& h, const std::vector<std::uint32_t>& b_beta3, Base_complex& bc, Hex_mesh& blocks_mesh) {
+  Lcc& m = h.lcc;
+  const std::size_t nb = bc.blocks.size();
+  std::vector<std::uint32_t> parent(8 * nb);
+  for (std::uint32_t c = 0; c < 8 * nb; ++c) parent[c] = c;
+  auto root = [&](std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  for (std::uint32_t x = 0; x < 24 * nb; ++x)
+    if (b_beta3[x] != unassigned) {
+      const std::uint32_t a = root(8 * (x / 24) + local_hex::origin(x % 24)),
+                          c = root(8 * (b_beta3[x] / 24) + local_hex::target(b_beta3[x] % 24));
+      parent[std::max(a, c)] = std::min(a, c);
+    }
+  std::vector<std::uint32_t> node_of(8 * nb, unassigned);
+  for (std::uint32_t b = 0; b < nb; ++b) {
+    Hex_vertices nodes;
+    for (int i = 0; i < 8; ++i) {
+      const std::uint32_t v = hex_corners(m, bc.blocks[b].corner_frames[i])[i];
+      std::uint32_t& node = node_of[root(8 * b + i)];
+      if (node == unassigned) {
+        node = static_cast<std::uint32_t>(bc.node_vertex.size());
+        bc.node_vertex.push_back(v);
+        const auto& p = m.point_of_vertex_attribute(h.vertices[v]);
+        blocks_mesh.points.push_back({p.x(), p.y(), p.z()});
+      } else if (bc.node_vertex[node] != v) {
+        bc.error = "corner " + std::to_string(i) + " of block " + std::to_string(b) + " is node " +
+                   std::to_string(node) + " of the gluing but lies at mesh vertex " + std::to_string(v) +
+                   ", not " + std::to_string(bc.node_vertex[node]);
+        return false;
+      }
+      nodes[i] = node;
+    }
+    blocks_mesh.hexes.push_back(nodes);
+  }
+  return true;
+}
+
 }  // namespace
 
 void Base_complex::clear() {
@@ -306,171 +497,30 @@ void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_compl
   bc.h_beta3 = index_beta3(h);
   const Index_view g(bc.h_beta3);
   bc.quad_flags.assign(6 * nh, 0);
-  auto& flags = bc.quad_flags;
   for (Idx x = 0; x < 24 * nh; x += 4)
-    if (g.free3(x)) flags[g.side(x)] |= boundary;
+    if (g.free3(x)) bc.quad_flags[g.side(x)] |= boundary;
   lap("index");
-  // Separation surfaces: every interior quad at an irregular edge, traced.
-  std::vector<Idx> queue;
-  for (auto [e, end] = boost::edges(s.graph); e != end; ++e)
-    for (const Dart d : s.graph[*e].darts)
-      for (const Idx x : around_edge(g, index_of(m, d)))
-        for (const Idx q : {x, Index_view::b2(x)})
-          if (!g.free3(q)) mark_quad(g, flags, q, separation, queue);
-  trace_surface(g, flags, queue, separation);
+  mark_separation_surfaces(g, m, s, bc.quad_flags);
   lap("separation surfaces");
+  // The components: hexes flooded across quads that are neither
+  // separation nor boundary quads.
   std::vector<std::uint32_t> first, hex_class;
-  bc.components = flood(g, nh, flags, separation | boundary, bc.hex_component, &first);
+  bc.components = flood(g, nh, bc.quad_flags, separation | boundary, bc.hex_component, &first);
   hex_class = bc.hex_component;
   lap("components");
-
-  // Blocks, with cuts where a class is periodic.
   std::vector<std::array<Idx, 8>> corners;
-  for (int round = 0;; ++round) {
-    if (round > 0) {
-      first.clear();
-      flood(g, nh, flags, separation | boundary | cut, hex_class, &first);
-    }
-    const std::size_t classes = first.size();
-    std::vector<std::size_t> class_size(classes, 0);
-    for (auto c : hex_class) ++class_size[c];
-    bc.hex_block.assign(nh, unassigned);
-    bc.blocks.clear();
-    corners.clear();
-    std::string failure;
-    std::uint32_t failed_class = 0;
-    for (std::uint32_t c = 0; c < classes && failure.empty(); ++c) {
-      Block block;
-      std::array<Idx, 8> corner{};
-      block.component = bc.hex_component[first[c]];
-      failure = read_block(g, flags, 24 * first[c], c, hex_class, class_size[c],
-                           static_cast<std::uint32_t>(bc.blocks.size()), bc.hex_block, block.size, corner);
-      if (failure.empty()) bc.blocks.push_back(block), corners.push_back(corner);
-      else failed_class = c;
-    }
-    if (failure.empty()) break;
-    if (failure != "periodic" || round >= 64) {
-      bc.error = "component of hex " + std::to_string(first[failed_class]) +
-                 " is not a topological cube (" + failure + ")";
-      return;
-    }
-    // The cut rule (header): two cuts along the first periodic direction.
-    const Idx f0 = 24 * first[failed_class];
-    bool cut_made = false;
-    for (int axis = 0; axis < 3 && !cut_made; ++axis) {
-      const Walk w = walk(g, flags, f0, positive(axis), static_cast<int>(class_size[failed_class]));
-      if (!w.closed) continue;
-      const int period = w.steps;
-      if (period < 2) {
-        bc.error = "component of hex " + std::to_string(first[failed_class]) +
-                   " is periodic with period 1: cannot cut";
-        return;
-      }
-      Idx x = f0;
-      for (int step = 0; step < period; ++step) {
-        // A cut whose quad the first one's trace already took is not a
-        // second surface (a tube closed up turned: its steps 0 and L/2 are
-        // one cross-section); cut_surfaces counts the distinct ones.
-        if ((step == 0 || step == period / 2) && !(flags[g.side(g.side_dart(x, positive(axis)))] & cut)) {
-          mark_quad(g, flags, g.side_dart(x, positive(axis)), cut, queue);
-          trace_surface(g, flags, queue, cut);
-          ++bc.cut_surfaces;
-        }
-        x = g.neighbour_frame(x, positive(axis));
-      }
-      cut_made = true;
-    }
-    if (!cut_made) {
-      bc.error = "component of hex " + std::to_string(first[failed_class]) +
-                 " is not a topological cube and has no periodic direction";
-      return;
-    }
-  }
+  if (!read_blocks_with_cuts(g, nh, first, hex_class, bc, corners)) return;
   for (std::size_t b = 0; b < bc.blocks.size(); ++b)
     for (int i = 0; i < 8; ++i)
       bc.blocks[b].corner_frames[i] = dart_at_slot(m, h.hex_darts[corners[b][i] / 24], corners[b][i] % 24);
   lap("blocks");
-  // B as a map, glued dart by dart.  B dart 24 b + s stands for the H dart of
-  // slot s in the corner hex of b at s's origin corner (h_dart).  Its beta3
-  // is found through H: the H dart across its quad, turned back to the same
-  // corner (beta3 then beta1), is the H dart of B dart beta1(beta3(24 b + s)).
-  // Nodes are the 0-orbits of that gluing, not mesh vertices: a block may
-  // meet itself (a tube closed up turned, whose two ends are one cut).
-  const std::size_t nb = bc.blocks.size();
-  auto h_dart_index = [&](std::uint32_t x) {
-    const int s = static_cast<int>(x % 24);
-    return index_of(m, dart_at_slot(m, bc.blocks[x / 24].corner_frames[local_hex::origin(s)], s));
-  };
-  std::vector<std::uint32_t> b_dart_of(24 * nh, unassigned);
-  for (std::uint32_t x = 0; x < 24 * nb; ++x) b_dart_of[h_dart_index(x)] = x;
-  std::vector<std::uint32_t> side_owner(6 * nh, unassigned);
-  std::vector<std::array<std::vector<Idx>, 6>> sides(nb);
-  for (std::uint32_t b = 0; b < nb; ++b) {
-    sides[b] = block_side_quads(g, corners[b][0], bc.blocks[b].size);
-    for (int f = 0; f < 6; ++f)
-      for (const Idx q : sides[b][f]) side_owner[g.side(q)] = 6 * b + f;
-  }
-  for (std::uint32_t b = 0; b < nb; ++b)
-    for (int f = 0; f < 6; ++f) {
-      const auto& quads = sides[b][f];
-      std::uint32_t other = unassigned;
-      for (std::size_t i = 0; i < quads.size(); ++i) {
-        const std::uint32_t o = g.free3(quads[i]) ? unassigned : side_owner[g.side(g.b3(quads[i]))];
-        if (i == 0) other = o;
-        else if (o != other) {
-          bc.error = "face " + std::to_string(f) + " of block " + std::to_string(b) +
-                     " meets more than one block face (a T-junction)";
-          return;
-        }
-      }
-    }
-  std::vector<std::uint32_t> b_beta3(24 * nb, unassigned);
-  for (std::uint32_t x = 0; x < 24 * nb; ++x) {
-    const Idx d = h_dart_index(x);
-    if (g.free3(d)) continue;
-    const std::uint32_t across = b_dart_of[g.b1(g.b3(d))];
-    if (across == unassigned) {
-      bc.error = "slot " + std::to_string(x % 24) + " of block " + std::to_string(x / 24) +
-                 " meets no block corner across its face";
-      return;
-    }
-    b_beta3[x] = Index_view::b0(across);
-  }
-  // Nodes: block corners joined across the glued darts (first seen, first numbered).
-  std::vector<std::uint32_t> parent(8 * nb);
-  for (std::uint32_t c = 0; c < 8 * nb; ++c) parent[c] = c;
-  auto root = [&](std::uint32_t c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-  };
-  for (std::uint32_t x = 0; x < 24 * nb; ++x)
-    if (b_beta3[x] != unassigned) {
-      const std::uint32_t a = root(8 * (x / 24) + local_hex::origin(x % 24)),
-                          c = root(8 * (b_beta3[x] / 24) + local_hex::target(b_beta3[x] % 24));
-      parent[std::max(a, c)] = std::min(a, c);
-    }
+  // B as a map, glued dart by dart.  Nodes are the 0-orbits of that gluing,
+  // not mesh vertices: a block may meet itself (a tube closed up turned,
+  // whose two ends are one cut).
+  std::vector<std::uint32_t> b_beta3;
+  if (!glue_blocks(g, m, nh, corners, bc, b_beta3)) return;
   Hex_mesh blocks_mesh;
-  std::vector<std::uint32_t> node_of(8 * nb, unassigned);
-  for (std::uint32_t b = 0; b < nb; ++b) {
-    Hex_vertices nodes;
-    for (int i = 0; i < 8; ++i) {
-      const std::uint32_t v = hex_corners(m, bc.blocks[b].corner_frames[i])[i];
-      std::uint32_t& node = node_of[root(8 * b + i)];
-      if (node == unassigned) {
-        node = static_cast<std::uint32_t>(bc.node_vertex.size());
-        bc.node_vertex.push_back(v);
-        const auto& p = m.point_of_vertex_attribute(h.vertices[v]);
-        blocks_mesh.points.push_back({p.x(), p.y(), p.z()});
-      } else if (bc.node_vertex[node] != v) {
-        bc.error = "corner " + std::to_string(i) + " of block " + std::to_string(b) + " is node " +
-                   std::to_string(node) + " of the gluing but lies at mesh vertex " + std::to_string(v) +
-                   ", not " + std::to_string(bc.node_vertex[node]);
-        return;
-      }
-      nodes[i] = node;
-    }
-    blocks_mesh.hexes.push_back(nodes);
-  }
+  if (!number_nodes(h, b_beta3, bc, blocks_mesh)) return;
   try {
     build_dart_glued_hex_map(blocks_mesh, b_beta3, bc.map);
   } catch (const std::exception& e) {

@@ -70,6 +70,13 @@ void create_darts(const Hex_mesh& mesh, const detail::Face_matching& matching, H
   }
 }
 
+/// Records the face counts of `mesh` in `report` when `boundary` of its
+/// hex faces lie on the boundary: each interior face is two hex faces.
+void record_face_counts(const Hex_mesh& mesh, std::size_t boundary, Build_report& report) {
+  report.boundary_faces = boundary;
+  report.interior_faces = (6 * mesh.hexes.size() - boundary) / 2;
+}
+
 }  // namespace
 
 Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
@@ -92,8 +99,7 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
     std::thread& t;
     ~Join() { if (t.joinable()) t.join(); }
   } join{manifold};
-  report.boundary_faces = matching.boundary_faces;
-  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
+  record_face_counts(mesh, matching.boundary_faces, report);
 
   create_darts(mesh, matching, map);
   manifold.join();
@@ -104,10 +110,6 @@ Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map) {
   return report;
 }
 
-}  // namespace hexcmap
-
-namespace hexcmap {
-
 Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& opposite,
                                  Hex_map& map) {
   map.clear();
@@ -115,22 +117,16 @@ Build_report build_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::ui
   detail::Face_matching matching{opposite, 0};
   detail::check_given_matching(mesh, matching);
   detail::check_manifold(mesh, matching, /*allow_multi_edges=*/true);
-  report.boundary_faces = matching.boundary_faces;
-  report.interior_faces = (6 * mesh.hexes.size() - matching.boundary_faces) / 2;
+  record_face_counts(mesh, matching.boundary_faces, report);
   create_darts(mesh, matching, map);
   return report;
 }
-
-}  // namespace hexcmap
-
-namespace hexcmap {
 
 Build_report build_dart_glued_hex_map(const Hex_mesh& mesh, const std::vector<std::uint32_t>& beta3,
                                       Hex_map& map) {
   map.clear();
   Build_report report;
-  report.boundary_faces = detail::check_dart_gluing(mesh, beta3);
-  report.interior_faces = (6 * mesh.hexes.size() - report.boundary_faces) / 2;
+  record_face_counts(mesh, detail::check_dart_gluing(mesh, beta3), report);
   create_vertices(mesh, map);
   map.hex_darts.reserve(mesh.hexes.size());
   std::vector<Dart> darts(beta3.size());

@@ -9,12 +9,10 @@
 #include <unordered_set>
 #include <utility>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
 
 #include "../cmap/face_matching.h"
+#include "aabb_tree.h"
 
 namespace hexcmap {
 
@@ -32,17 +30,13 @@ std::vector<std::array<std::uint32_t, 4>> boundary_quads(const Hex_mesh& mesh) {
 }
 
 namespace {
-using K = CGAL::Simple_cartesian<double>;
+using geometry_detail::K;
+using geometry_detail::kernel_point;
 using Triangle = K::Triangle_3;
-using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle>::const_iterator>;
-using Tree_type = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-K::Point_3 point(const Point3& p) { return {p[0], p[1], p[2]}; }
 }  // namespace
 
-struct Boundary_surface::Tree {
-  std::vector<Triangle> triangles;
-  Tree_type tree;
-};
+/// The triangles of the boundary quads (4 a quad, at its centroid), in `objects`.
+struct Boundary_surface::Tree : geometry_detail::Owned_aabb_tree<Triangle, CGAL::AABB_triangle_primitive> {};
 
 Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_unique<Tree>()) {
   quads_ = boundary_quads(mesh);
@@ -56,7 +50,7 @@ Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_uniqu
     samples_.push_back(c);
     for (int i = 0; i < 4; ++i) {
       const auto v = q[i];
-      tree_->triangles.emplace_back(point(mesh.points[v]), point(mesh.points[q[(i + 1) % 4]]), point(c));
+      tree_->objects.emplace_back(kernel_point(mesh.points[v]), kernel_point(mesh.points[q[(i + 1) % 4]]), kernel_point(c));
       if (!used[v]) {
         used[v] = 1;
         samples_.push_back(mesh.points[v]);
@@ -64,7 +58,7 @@ Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_uniqu
       }
     }
   }
-  tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+  tree_->tree.insert(tree_->objects.cbegin(), tree_->objects.cend());
   tree_->tree.accelerate_distance_queries();
   diagonal_ = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
@@ -73,12 +67,12 @@ Boundary_surface::Boundary_surface(const Hex_mesh& mesh) : tree_(std::make_uniqu
 Boundary_surface::~Boundary_surface() = default;
 
 Point3 Boundary_surface::closest_point(const Point3& p) const {
-  const K::Point_3 c = tree_->tree.closest_point(point(p));
+  const K::Point_3 c = tree_->tree.closest_point(kernel_point(p));
   return {c.x(), c.y(), c.z()};
 }
 
 Point3 Boundary_surface::closest_point(const Point3& p, Point3& normal) const {
-  const auto [c, it] = tree_->tree.closest_point_and_primitive(point(p));
+  const auto [c, it] = tree_->tree.closest_point_and_primitive(kernel_point(p));
   const K::Vector_3 n = it->supporting_plane().orthogonal_vector();
   const double len = std::sqrt(n.squared_length());
   normal = len > 0 ? Point3{n.x() / len, n.y() / len, n.z() / len} : Point3{0, 0, 0};
@@ -86,8 +80,8 @@ Point3 Boundary_surface::closest_point(const Point3& p, Point3& normal) const {
 }
 
 Point3 Boundary_surface::closest_point(const Point3& p, Location& where) const {
-  const auto [c, it] = tree_->tree.closest_point_and_primitive(point(p));
-  const std::size_t t = static_cast<std::size_t>(it - tree_->triangles.cbegin());
+  const auto [c, it] = tree_->tree.closest_point_and_primitive(kernel_point(p));
+  const std::size_t t = static_cast<std::size_t>(it - tree_->objects.cbegin());
   const int i = static_cast<int>(t % 4);
   where.quad = quads_[t / 4];
   // Barycentric coordinates of c in the triangle (q_i, q_i+1, centroid).
@@ -105,7 +99,7 @@ Point3 Boundary_surface::closest_point(const Point3& p, Location& where) const {
 }
 
 double Boundary_surface::distance(const Point3& p) const {
-  return std::sqrt(tree_->tree.squared_distance(point(p)));
+  return std::sqrt(tree_->tree.squared_distance(kernel_point(p)));
 }
 
 double hausdorff_ratio(const Hex_mesh& mesh, const Hex_mesh& reference) {
@@ -136,10 +130,10 @@ struct Triangle_key_hash {
 std::vector<Point3> Boundary_surface::fine_samples(int steps, const Boundary_surface* except) const {
   std::unordered_set<Triangle_key, Triangle_key_hash> shared;
   if (except)
-    for (const Triangle& t : except->tree_->triangles) shared.insert(key_of(t));
+    for (const Triangle& t : except->tree_->objects) shared.insert(key_of(t));
   std::vector<Point3> out;
-  out.reserve(tree_->triangles.size() * static_cast<std::size_t>((steps + 1) * (steps + 2) / 2));
-  for (const Triangle& t : tree_->triangles) {
+  out.reserve(tree_->objects.size() * static_cast<std::size_t>((steps + 1) * (steps + 2) / 2));
+  for (const Triangle& t : tree_->objects) {
     if (!shared.empty() && shared.count(key_of(t))) continue;
     for (int i = 0; i <= steps; ++i)
       for (int j = 0; i + j <= steps; ++j) {
@@ -153,7 +147,7 @@ std::vector<Point3> Boundary_surface::fine_samples(int steps, const Boundary_sur
 }
 
 double Boundary_surface::distance(const Point3& p, Point3& hint) const {
-  const K::Point_3 q = point(p), c = tree_->tree.closest_point(q, point(hint));
+  const K::Point_3 q = kernel_point(p), c = tree_->tree.closest_point(q, kernel_point(hint));
   hint = {c.x(), c.y(), c.z()};
   return std::sqrt(CGAL::squared_distance(q, c));
 }

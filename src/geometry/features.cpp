@@ -6,10 +6,8 @@
 #include <unordered_map>
 
 #include <CGAL/AABB_segment_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Simple_cartesian.h>
 
+#include "aabb_tree.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/point_ops.h"
 
@@ -66,39 +64,35 @@ Boundary_features detect_features(const Hex_mesh& mesh, double angle_degrees, do
 }
 
 namespace {
-using K = CGAL::Simple_cartesian<double>;
-using Segment = K::Segment_3;
-using Primitive = CGAL::AABB_segment_primitive<K, std::vector<Segment>::const_iterator>;
-using Tree_type = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using geometry_detail::K;
+using geometry_detail::kernel_point;
 }  // namespace
 
-struct Feature_curves::Tree {
-  std::vector<Segment> segments;
-  Tree_type tree;
-};
+/// The feature edges as segments, in `objects`.
+struct Feature_curves::Tree : geometry_detail::Owned_aabb_tree<K::Segment_3, CGAL::AABB_segment_primitive> {};
 
 Feature_curves::Feature_curves(const Hex_mesh& mesh, const Boundary_features& features)
     : tree_(std::make_unique<Tree>()) {
   for (const auto& e : features.edges) {
     const Point3 &a = mesh.points[e[0]], &b = mesh.points[e[1]];
-    tree_->segments.emplace_back(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]));
+    tree_->objects.emplace_back(kernel_point(a), kernel_point(b));
   }
-  if (tree_->segments.empty()) return;
-  tree_->tree.insert(tree_->segments.cbegin(), tree_->segments.cend());
+  if (tree_->objects.empty()) return;
+  tree_->tree.insert(tree_->objects.cbegin(), tree_->objects.cend());
   tree_->tree.accelerate_distance_queries();
 }
 
 Feature_curves::~Feature_curves() = default;
 
-bool Feature_curves::empty() const { return tree_->segments.empty(); }
+bool Feature_curves::empty() const { return tree_->objects.empty(); }
 
 Point3 Feature_curves::closest_point(const Point3& p) const {
-  const K::Point_3 c = tree_->tree.closest_point(K::Point_3(p[0], p[1], p[2]));
+  const K::Point_3 c = tree_->tree.closest_point(kernel_point(p));
   return {c.x(), c.y(), c.z()};
 }
 
 Point3 Feature_curves::closest_point(const Point3& p, Point3& tangent) const {
-  const auto [c, it] = tree_->tree.closest_point_and_primitive(K::Point_3(p[0], p[1], p[2]));
+  const auto [c, it] = tree_->tree.closest_point_and_primitive(kernel_point(p));
   const K::Vector_3 t = it->to_vector();
   const double len = std::sqrt(t.squared_length());
   tangent = len > 0 ? Point3{t.x() / len, t.y() / len, t.z() / len} : Point3{0, 0, 0};

@@ -239,13 +239,9 @@ void write_medit(const std::string& path, const Hex_mesh& mesh, const Medit_extr
     throw std::invalid_argument("cannot write '" + path + "': a reference array of the wrong size");
   Atomic_file file(path);
   detail::Number_writer out(file);
-  out.text("MeshVersionFormatted 2\nDimension 3\nVertices\n");
-  out.integer(mesh.points.size());
-  out.text("\n");
+  out.counted("MeshVersionFormatted 2\nDimension 3\nVertices\n", mesh.points.size(), "\n");
   out.points(mesh.points, " 0\n");
-  out.text("Hexahedra\n");
-  out.integer(mesh.hexes.size());
-  out.text("\n");
+  out.counted("Hexahedra\n", mesh.hexes.size(), "\n");
   const auto reference = [&out](const std::vector<std::int64_t>& refs, std::size_t i) {
     const std::int64_t r = refs.empty() ? 0 : refs[i];
     if (r < 0) out.text("-");
@@ -262,9 +258,7 @@ void write_medit(const std::string& path, const Hex_mesh& mesh, const Medit_extr
   std::size_t edges = 0;
   for (const Polyline& l : extras.lines) edges += l.vertices.size() - 1;
   if (edges > 0) {
-    out.text("Edges\n");
-    out.integer(edges);
-    out.text("\n");
+    out.counted("Edges\n", edges, "\n");
     for (std::size_t l = 0; l < extras.lines.size(); ++l)
       for (std::size_t i = 1; i < extras.lines[l].vertices.size(); ++i) {
         out.integer(std::uint64_t{extras.lines[l].vertices[i - 1]} + 1);

@@ -30,6 +30,13 @@ class Number_writer {
     char b[32];
     buffer_.append(b, std::to_chars(b, b + sizeof b, v).ptr);
   }
+  /// `before`, `count`, then `after`: a keyword line with its count, as
+  /// "Vertices\n" n "\n" (MEDIT) or "POINTS " n " double\n" (VTK).
+  void counted(std::string_view before, std::uint64_t count, std::string_view after) {
+    text(before);
+    integer(count);
+    text(after);
+  }
   /// Each point as "x y z", then `end_of_line` (e.g. " 0\n" for a MEDIT ref).
   void points(const std::vector<Point3>& points, std::string_view end_of_line) {
     for (const Point3& p : points) {

@@ -376,6 +376,169 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, s.find_last_not_of(" \t\r\v\f") - b + 1);
 }
 
+// The three header lines: the version, a title, ASCII or BINARY.  Returns
+// whether the data is BINARY and, in `data_start`, the offset after them.
+bool read_header(std::string_view bytes, const std::string& name, std::size_t& data_start) {
+  const Header_line l1 = check_first_line(bytes, name);
+  if (l1.next >= bytes.size()) throw Input_error(name, 1, "truncated header: no title line");
+  const Header_line l2 = header_line(bytes, l1.next);
+  if (l2.next >= bytes.size())
+    throw Input_error(name, 2, "truncated header: no ASCII / BINARY line");
+  const Header_line l3 = header_line(bytes, l2.next);
+  const std::string_view format = trim(l3.text);
+  data_start = l3.next;
+  if (iequals(format, "ASCII")) return false;
+  if (iequals(format, "BINARY")) return true;
+  throw Input_error(name, 3, "expected ASCII or BINARY, found " + Text_scanner::quote(format));
+}
+
+// "DATASET UNSTRUCTURED_GRID", the only dataset type read.
+void read_dataset_line(Text_scanner& sc, const std::string& name) {
+  const std::string_view kw = sc.token();
+  if (kw.empty()) throw Input_error(name, 0, "no DATASET line after the header");
+  if (!iequals(kw, "DATASET"))
+    sc.fail_at(sc.offset() - 1, "expected DATASET, found " + Text_scanner::quote(kw));
+  const std::string_view type = sc.token();
+  if (type.empty()) sc.fail_eof("a dataset type");
+  if (!iequals(type, "UNSTRUCTURED_GRID"))
+    sc.fail_at(sc.offset() - 1, "unsupported dataset type " + Text_scanner::quote(type) +
+                                    " (only UNSTRUCTURED_GRID)");
+}
+
+// Reads the data of a section of `entries` entries of `per_entry` values
+// each with read(source): BINARY, `width` bytes a value, after a check that
+// the bytes are there; or ASCII, after a check that the text left can hold
+// the values (2 bytes each at least).  Either way the values count against
+// the token limit.
+template <class Read>
+void read_section_data(Text_scanner& sc, std::string_view bytes, bool binary, std::string_view section,
+                       std::uint64_t entries, unsigned per_entry, unsigned width, Read&& read) {
+  if (binary) {
+    require_binary(sc, section, entries, std::uint64_t{per_entry} * width);
+    sc.declare_tokens(entries, per_entry);
+    Binary_source src(sc, bytes, width);
+    read(src);
+  } else {
+    sc.check_count_fits(entries, 2 * std::size_t{per_entry});
+    sc.declare_tokens(entries, per_entry);
+    Ascii_source src(sc);
+    read(src);
+  }
+}
+
+// What the sections of a file hold, as far as they have been read.
+struct Vtk_sections {
+  Hex_mesh mesh;
+  Cell_records cells;
+  bool have_points = false, have_cells = false, have_types = false;
+  std::uint64_t cell_count = 0;
+  std::size_t cells_data_offset = 0;  // ASCII: where the CELLS records start
+};
+
+// "POINTS n float|double" and the points.
+void read_points_section(Text_scanner& sc, std::string_view bytes, bool binary, std::vector<Point3>& points) {
+  sc.begin_section("POINTS", 0);
+  const std::uint64_t n = sc.read_unsigned("a point count");
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    sc.fail(sc.context() + "point count " + std::to_string(n) + " exceeds 2^32 - 1");
+  const std::string_view type = sc.token();
+  if (type.empty()) sc.fail_eof("a data type");
+  const unsigned width = iequals(type, "double") ? 8 : iequals(type, "float") ? 4 : 0;
+  if (width == 0)
+    sc.fail_at(sc.offset() - 1, "POINTS: unsupported data type " + Text_scanner::quote(type) +
+                                    " (float or double)");
+  read_section_data(sc, bytes, binary, "POINTS", n, 3, width, [&](auto& src) { read_points(src, n, points); });
+}
+
+// "CELLS n size" and the cell records (not the VTK 5 OFFSETS layout).
+void read_cells_section(Text_scanner& sc, std::string_view bytes, bool binary, Vtk_sections& s) {
+  sc.begin_section("CELLS", 0);
+  s.cell_count = sc.read_unsigned("a cell count");
+  const std::uint64_t size = sc.read_unsigned("a size");
+  const std::size_t after_header = sc.offset();
+  if (const std::string_view next = sc.token(); iequals(next, "OFFSETS"))
+    sc.fail_at(sc.offset() - 1,
+               "unsupported VTK 5 layout (OFFSETS / CONNECTIVITY arrays); "
+               "save the file as legacy VTK 4.2 or earlier");
+  sc.seek(after_header);
+  if (s.cell_count > size)
+    sc.fail(sc.context() + "cell count " + std::to_string(s.cell_count) + " exceeds the size " +
+            std::to_string(size) + " (each cell record holds at least its node count)");
+  read_section_data(sc, bytes, binary, "CELLS", size, 1, 4, [&](auto& src) {
+    if (!binary) s.cells_data_offset = sc.offset();
+    read_cells(src, s.cell_count, size, s.cells);
+  });
+}
+
+// "CELL_TYPES n", n the count of CELLS, and the types.
+void read_types_section(Text_scanner& sc, std::string_view bytes, bool binary, Vtk_sections& s,
+                        Read_report& report) {
+  sc.begin_section("CELL_TYPES", 0);
+  const std::uint64_t n = sc.read_unsigned("a cell count");
+  if (n != s.cell_count)
+    sc.fail(sc.context() + "count " + std::to_string(n) + " differs from the " +
+            std::to_string(s.cell_count) + " cells of CELLS");
+  read_section_data(sc, bytes, binary, "CELL_TYPES", n, 1, 4, [&](auto& src) { read_types(src, n, s.cells, report); });
+}
+
+// Keyword `kw` at `kw_offset` after POINTS, CELLS and CELL_TYPES: the
+// attribute sections are named in the report, anything else but a number
+// is ignored with a warning.
+void note_tail(Text_scanner& sc, std::string_view bytes, std::string_view kw, std::size_t kw_offset,
+               Read_report& report) {
+  if (iequals(kw, "POINT_DATA") || iequals(kw, "CELL_DATA") || iequals(kw, "FIELD") ||
+      iequals(kw, "METADATA")) {
+    list_tail_sections(bytes, kw_offset, report);
+    if (report.skipped_sections.empty()) report.skipped_sections.emplace_back(kw);
+  } else if (detail::looks_numeric(kw)) {
+    sc.fail_keyword(kw, kw_offset);
+  } else {
+    report.warnings.push_back("ignored the rest of the file from line " +
+                              std::to_string(sc.line_at(kw_offset)) + " (" +
+                              Text_scanner::quote(kw) + ")");
+  }
+}
+
+// The sections after the DATASET line, until everything a Hex_mesh needs
+// is read (attributes are not) or the file ends.
+Vtk_sections read_sections(Text_scanner& sc, std::string_view bytes, bool binary, Read_report& report) {
+  Vtk_sections s;
+  for (;;) {
+    sc.end_section();
+    const std::string_view kw = sc.token();
+    if (kw.empty()) break;
+    const std::size_t kw_offset = sc.offset() - kw.size();
+    auto once = [&](bool& seen) {
+      if (seen) sc.fail_at(kw_offset, "second " + std::string(kw) + " section");
+      seen = true;
+    };
+    if (s.have_points && s.have_cells && s.have_types) {
+      note_tail(sc, bytes, kw, kw_offset, report);
+      break;
+    }
+    if (iequals(kw, "POINTS")) {
+      once(s.have_points);
+      read_points_section(sc, bytes, binary, s.mesh.points);
+    } else if (iequals(kw, "CELLS")) {
+      once(s.have_cells);
+      read_cells_section(sc, bytes, binary, s);
+    } else if (iequals(kw, "CELL_TYPES")) {
+      once(s.have_types);
+      if (!s.have_cells) sc.fail_at(kw_offset, "CELL_TYPES before CELLS is not supported");
+      read_types_section(sc, bytes, binary, s, report);
+    } else if (iequals(kw, "FIELD")) {
+      skip_field(sc, binary);
+      report.skipped_sections.emplace_back("FIELD");
+    } else if (iequals(kw, "POINT_DATA") || iequals(kw, "CELL_DATA")) {
+      sc.fail_at(kw_offset, std::string(kw) + " before " +
+                                (s.have_points ? s.have_cells ? "CELL_TYPES" : "CELLS" : "POINTS"));
+    } else {
+      sc.fail_keyword(kw, kw_offset);
+    }
+  }
+  return s;
+}
+
 }  // namespace
 
 void check_vtk_start(std::string_view start, const std::string& name) {
@@ -389,164 +552,32 @@ Hex_mesh parse_vtk(std::string_view bytes, const std::string& name, Read_report*
   Read_report& report = report_out ? *report_out : local;
   report = Read_report{};
   if (bytes.empty()) throw Input_error(name, 0, "empty file");
-
-  // ---- header: three lines --------------------------------------------------
-  const Header_line l1 = check_first_line(bytes, name);
-  if (l1.next >= bytes.size()) throw Input_error(name, 1, "truncated header: no title line");
-  const Header_line l2 = header_line(bytes, l1.next);
-  if (l2.next >= bytes.size())
-    throw Input_error(name, 2, "truncated header: no ASCII / BINARY line");
-  const Header_line l3 = header_line(bytes, l2.next);
-  const std::string_view format = trim(l3.text);
-  bool binary;
-  if (iequals(format, "ASCII"))
-    binary = false;
-  else if (iequals(format, "BINARY"))
-    binary = true;
-  else
-    throw Input_error(name, 3, "expected ASCII or BINARY, found " + Text_scanner::quote(format));
+  std::size_t data_start = 0;
+  const bool binary = read_header(bytes, name, data_start);
   report.format = binary ? "vtk-binary" : "vtk-ascii";
 
   Text_scanner sc(bytes, name, false);
   sc.set_token_limit(limits.max_tokens);
-  sc.seek(l3.next);
-  {
-    const std::string_view kw = sc.token();
-    if (kw.empty()) throw Input_error(name, 0, "no DATASET line after the header");
-    if (!iequals(kw, "DATASET"))
-      sc.fail_at(sc.offset() - 1, "expected DATASET, found " + Text_scanner::quote(kw));
-    const std::string_view type = sc.token();
-    if (type.empty()) sc.fail_eof("a dataset type");
-    if (!iequals(type, "UNSTRUCTURED_GRID"))
-      sc.fail_at(sc.offset() - 1, "unsupported dataset type " + Text_scanner::quote(type) +
-                                      " (only UNSTRUCTURED_GRID)");
-  }
+  sc.seek(data_start);
+  read_dataset_line(sc, name);
+  Vtk_sections s = read_sections(sc, bytes, binary, report);
 
-  // ---- sections -----------------------------------------------------------
-  Hex_mesh mesh;
-  Cell_records cells;
-  bool have_points = false, have_cells = false, have_types = false;
-  std::uint64_t cell_count = 0;
-  std::size_t cells_data_offset = 0;
-  for (;;) {
-    sc.end_section();
-    const std::string_view kw = sc.token();
-    if (kw.empty()) break;
-    const std::size_t kw_offset = sc.offset() - kw.size();
-    auto once = [&](bool& seen) {
-      if (seen) sc.fail_at(kw_offset, "second " + std::string(kw) + " section");
-      seen = true;
-    };
-    if (have_points && have_cells && have_types) {
-      // Everything a Hex_mesh needs is read; attributes are not.
-      if (iequals(kw, "POINT_DATA") || iequals(kw, "CELL_DATA") || iequals(kw, "FIELD") ||
-          iequals(kw, "METADATA")) {
-        list_tail_sections(bytes, kw_offset, report);
-        if (report.skipped_sections.empty()) report.skipped_sections.emplace_back(kw);
-      } else if (detail::looks_numeric(kw)) {
-        sc.fail_keyword(kw, kw_offset);
-      } else {
-        report.warnings.push_back("ignored the rest of the file from line " +
-                                  std::to_string(sc.line_at(kw_offset)) + " (" +
-                                  Text_scanner::quote(kw) + ")");
-      }
-      break;
-    }
-
-    if (iequals(kw, "POINTS")) {
-      once(have_points);
-      sc.begin_section("POINTS", 0);
-      const std::uint64_t n = sc.read_unsigned("a point count");
-      if (n > std::numeric_limits<std::uint32_t>::max())
-        sc.fail(sc.context() + "point count " + std::to_string(n) + " exceeds 2^32 - 1");
-      const std::string_view type = sc.token();
-      if (type.empty()) sc.fail_eof("a data type");
-      const unsigned width = iequals(type, "double") ? 8 : iequals(type, "float") ? 4 : 0;
-      if (width == 0)
-        sc.fail_at(sc.offset() - 1, "POINTS: unsupported data type " + Text_scanner::quote(type) +
-                                        " (float or double)");
-      if (binary) {
-        require_binary(sc, "POINTS", n, 3 * width);
-        sc.declare_tokens(n, 3);
-        Binary_source src(sc, bytes, width);
-        read_points(src, n, mesh.points);
-      } else {
-        sc.check_count_fits(n, 6);
-        sc.declare_tokens(n, 3);
-        Ascii_source src(sc);
-        read_points(src, n, mesh.points);
-      }
-    } else if (iequals(kw, "CELLS")) {
-      once(have_cells);
-      sc.begin_section("CELLS", 0);
-      cell_count = sc.read_unsigned("a cell count");
-      const std::uint64_t size = sc.read_unsigned("a size");
-      const std::size_t after_header = sc.offset();
-      if (const std::string_view next = sc.token(); iequals(next, "OFFSETS"))
-        sc.fail_at(sc.offset() - 1,
-                   "unsupported VTK 5 layout (OFFSETS / CONNECTIVITY arrays); "
-                   "save the file as legacy VTK 4.2 or earlier");
-      sc.seek(after_header);
-      if (cell_count > size)
-        sc.fail(sc.context() + "cell count " + std::to_string(cell_count) + " exceeds the size " +
-                std::to_string(size) + " (each cell record holds at least its node count)");
-      if (binary) {
-        require_binary(sc, "CELLS", size, 4);
-        sc.declare_tokens(size, 1);
-        Binary_source src(sc, bytes, 0);
-        read_cells(src, cell_count, size, cells);
-      } else {
-        sc.check_count_fits(size, 2);
-        sc.declare_tokens(size, 1);
-        cells_data_offset = sc.offset();
-        Ascii_source src(sc);
-        read_cells(src, cell_count, size, cells);
-      }
-    } else if (iequals(kw, "CELL_TYPES")) {
-      once(have_types);
-      if (!have_cells) sc.fail_at(kw_offset, "CELL_TYPES before CELLS is not supported");
-      sc.begin_section("CELL_TYPES", 0);
-      const std::uint64_t n = sc.read_unsigned("a cell count");
-      if (n != cell_count)
-        sc.fail(sc.context() + "count " + std::to_string(n) + " differs from the " +
-                std::to_string(cell_count) + " cells of CELLS");
-      if (binary) {
-        require_binary(sc, "CELL_TYPES", n, 4);
-        sc.declare_tokens(n, 1);
-        Binary_source src(sc, bytes, 0);
-        read_types(src, n, cells, report);
-      } else {
-        sc.check_count_fits(n, 2);
-        sc.declare_tokens(n, 1);
-        Ascii_source src(sc);
-        read_types(src, n, cells, report);
-      }
-    } else if (iequals(kw, "FIELD")) {
-      skip_field(sc, binary);
-      report.skipped_sections.emplace_back("FIELD");
-    } else if (iequals(kw, "POINT_DATA") || iequals(kw, "CELL_DATA")) {
-      sc.fail_at(kw_offset, std::string(kw) + " before " +
-                                (have_points ? have_cells ? "CELL_TYPES" : "CELLS" : "POINTS"));
-    } else {
-      sc.fail_keyword(kw, kw_offset);
-    }
-  }
-
-  if (!have_points) throw Input_error(name, 0, "no POINTS section");
-  if (!have_cells) throw Input_error(name, 0, "no CELLS section");
-  if (!have_types) throw Input_error(name, 0, "no CELL_TYPES section");
-  if (cells.hexes.empty())
+  if (!s.have_points) throw Input_error(name, 0, "no POINTS section");
+  if (!s.have_cells) throw Input_error(name, 0, "no CELLS section");
+  if (!s.have_types) throw Input_error(name, 0, "no CELL_TYPES section");
+  if (s.cells.hexes.empty())
     throw Input_error(name, 0,
-                      "no hexahedra: none of the " + std::to_string(cell_count) +
+                      "no hexahedra: none of the " + std::to_string(s.cell_count) +
                           " cells has 8 nodes and a volume type");
-  mesh.hexes = std::move(cells.hexes);
+  Hex_mesh mesh = std::move(s.mesh);
+  mesh.hexes = std::move(s.cells.hexes);
 
   const auto locate = [&](std::size_t h) {
-    const std::uint64_t cell = cells.hex_cells[h];
+    const std::uint64_t cell = s.cells.hex_cells[h];
     std::size_t line = 0;
     if (!binary) {  // the records were valid, so this rescan cannot fail
       Text_scanner rescan(bytes, name, false);
-      rescan.seek(cells_data_offset);
+      rescan.seek(s.cells_data_offset);
       for (std::uint64_t c = 0; c < cell; ++c) rescan.skip_tokens(rescan.read_unsigned(""));
       rescan.skip_space();
       line = rescan.line_at(rescan.offset());
@@ -579,9 +610,8 @@ void write_vtk(const std::string& path, const Hex_mesh& mesh,
 
   Atomic_file file(path);
   detail::Number_writer out(file);
-  out.text("# vtk DataFile Version 3.0\nhexcmap\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
-  out.integer(mesh.points.size());
-  out.text(" double\n");
+  out.counted("# vtk DataFile Version 3.0\nhexcmap\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ", mesh.points.size(),
+              " double\n");
   out.points(mesh.points, "\n");
 
   const std::size_t cell_count = mesh.hexes.size() + lines.size();
@@ -608,17 +638,13 @@ void write_vtk(const std::string& path, const Hex_mesh& mesh,
     }
     out.text("\n");
   }
-  out.text("CELL_TYPES ");
-  out.integer(cell_count);
-  out.text("\n");
+  out.counted("CELL_TYPES ", cell_count, "\n");
   for (std::size_t i = 0; i < mesh.hexes.size(); ++i) out.text("12\n");
   for (std::size_t i = 0; i < lines.size(); ++i) out.text("4\n");
   static_assert(vtk_hexahedron == 12 && vtk_poly_line == 4);
 
   if (!cell_data.empty()) {
-    out.text("CELL_DATA ");
-    out.integer(cell_count);
-    out.text("\n");
+    out.counted("CELL_DATA ", cell_count, "\n");
     for (const Cell_array& a : cell_data) {
       out.text("SCALARS ");
       out.text(a.name);
