@@ -454,8 +454,8 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   // The refinement only where the result is untangled but misses a target: the
   // removals left the surface too coarse.  Sheets are split in the
   // restored geometry, which is then restored again; the better
-  // result is kept.  (Where hexes stay inverted, splitting did not help
-  // in any measured case and costs minutes.)
+  // result is kept.  Where hexes stay inverted it is not tried: splitting
+  // does not unfold them, and on the large meshes it costs minutes.
   std::vector<std::uint32_t> origin = vertex_tags(h).origin;  // of run.output's vertices
   Split_vertices split_kept{h.number_of_vertices(), {}};
   if (o.refine && run.result->quality.inverted == 0 && run.result->misses > 0) {

@@ -55,9 +55,9 @@ class Boundary_surface {
   /// Points that sample the surface for measuring it: each triangle on a
   /// barycentric grid of `steps` per edge, so its corners, edge points
   /// (midpoints included for even steps) and inner points.  Vertices and
-  /// centroids alone miss where two surfaces part between them (on Fandisk's
-  /// alignment, 0.0053 of the diagonal where the distance is 0.0090); they
-  /// are the grid of 1 step (each triangle's corners), with repeats.
+  /// centroids alone miss where two surfaces part between them, inside a
+  /// triangle; they are the grid of 1 step (each triangle's corners), with
+  /// repeats.
   /// With `except`, the triangles `except` also holds (the same three
   /// points) are left out: their samples are at distance 0 from it.
   /// \pre steps >= 1

@@ -23,9 +23,9 @@
 //    spur's cheapest allowed first edge leads onto a tree path that misses
 //    the hidden vertices, that is the spur path and Dijkstra is not run.
 //
-// Used for the diagonal B-edges of the correction (issue 20, paper §4.4.2):
-// the shortest *valid* path is the first of Yen's paths that a test accepts
-// (shortest_accepted_path below).
+// Used for the diagonal B-edges of the correction (paper §4.4.2,
+// correction/correction.h): the shortest *valid* path is the first of Yen's
+// paths that a test accepts (shortest_accepted_path below).
 #pragma once
 
 #include <algorithm>
@@ -534,7 +534,7 @@ OutputIterator yen_k_shortest_paths(const Graph& g, typename boost::graph_traits
 /// The shortest loopless path from s to t that `accept` accepts, among the
 /// k shortest (tried in the order of for_each_k_shortest_path); nullopt when
 /// none of them is accepted.  E.g. the shortest path of a mesh's edge graph
-/// with no three edges in one hex (issue 20, §4.4.2).
+/// with no three edges in one hex (§4.4.2).
 /// \param g, s, t, k, w as for for_each_k_shortest_path (with the graph's
 ///   own vertex_index map).
 /// \param accept called as accept(const Weighted_path<Graph>&) -> bool.
