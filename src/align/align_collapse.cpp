@@ -534,10 +534,10 @@ void align_by_collapse(Hex_map& h, const Hex_mesh& input, const Hex_mesh& arrays
     run.seconds_refinement = refinement_time;
   }
 
-  const Removal_trace& trace = run.trace;
   r.seconds_removals = run.seconds_removals;
   r.seconds_geometry = run.seconds_geometry;
   r.seconds_refinement = run.seconds_refinement;
+  const Removal_trace& trace = run.trace;
   r.candidates_at_start = trace.candidates_at_start;
   r.candidates_removed = trace.steps.size();
   r.components_before = trace.components_before;

@@ -1,5 +1,6 @@
 #include "hexcmap/report/mesh_info.h"
 
+#include <tuple>
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
@@ -27,12 +28,9 @@ Mesh_info analyze_mesh(Hex_mesh& mesh, const Stage_callback& on_stage) {
   info.boundary_vertices = cells.boundary_vertices;
   info.euler = cells.euler();
   const Singularity_structure s = clock.run("singularity", [&] { return extract_singularity(map); });
-  info.valence_histogram = s.histogram;
-  info.irregular_edges = s.irregular_edges;
-  info.singular_nodes = s.singular_nodes;
-  info.open_curves = s.open_curves;
-  info.closed_curves = s.closed_curves;
-  info.curves_by_type = s.curves_by_type;
+  std::tie(info.valence_histogram, info.irregular_edges, info.singular_nodes, info.open_curves, info.closed_curves,
+           info.curves_by_type) =
+      std::tie(s.histogram, s.irregular_edges, s.singular_nodes, s.open_curves, s.closed_curves, s.curves_by_type);
   for (auto [e, end] = boost::edges(s.graph); e != end; ++e) {
     const Singular_curve& c = s.graph[*e];
     info.curves.push_back({valence_key(c.type), c.type.valence, c.type.boundary, c.closed,

@@ -300,19 +300,24 @@ struct Analysis_commands {
   double alpha = 6.0;  ///< of sheets
 };
 
+/// A command that analyses MESH and may also write it annotated (-o).
+CLI::App* analysis_command(CLI::App& app, Reading& rd, Writing& w, const char* name, const char* what,
+                           const char* output) {
+  CLI::App* c = mesh_command(app, name, what, rd);
+  c->add_option("-o,--output", w.out, output);
+  add_report_flags(c, rd);
+  w.add_force(c);
+  return c;
+}
+
 void add_analyses(CLI::App& app, Reading& rd, Writing& w, Analysis_commands& a) {
-  a.info = mesh_command(app, "info", "singularity structure, topology and quality of a hex mesh", rd);
-  a.info->add_option("-o,--output", w.out,
-                     "also write the mesh with its singular curves: .vtk with a scaled_jacobian array and the curves "
-                     "as lines with valence; .mesh with the curves as Edges (ref = valence)");
-  add_report_flags(a.info, rd);
-  w.add_force(a.info);
-  a.base = mesh_command(app, "base-complex", "the base-complex (§3.2): nodes, edges, faces, components, blocks", rd);
-  a.base->add_option("-o,--output", w.out,
-                     "also write the mesh with its base-complex: .vtk with component / block arrays and B-edges as "
-                     "lines with singular / valence; .mesh with ref = component and B-edges as Edges (ref = valence)");
-  add_report_flags(a.base, rd);
-  w.add_force(a.base);
+  a.info = analysis_command(app, rd, w, "info", "singularity structure, topology and quality of a hex mesh",
+                            "also write the mesh with its singular curves: .vtk with a scaled_jacobian array and the "
+                            "curves as lines with valence; .mesh with the curves as Edges (ref = valence)");
+  a.base = analysis_command(app, rd, w, "base-complex", "the base-complex (§3.2): nodes, edges, faces, components, blocks",
+                            "also write the mesh with its base-complex: .vtk with component / block arrays and B-edges "
+                            "as lines with singular / valence; .mesh with ref = component and B-edges as Edges (ref = "
+                            "valence)");
   a.sheets = mesh_command(app, "sheets", "base-complex sheets, valid-removal candidates and their rank (§4.1-4.3)", rd);
   a.sheets->add_option("--alpha", a.alpha, "weight of the width in W = A + alpha T^2 + N (default 6)")
       ->check(finite_in(0, HUGE_VAL));

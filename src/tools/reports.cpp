@@ -107,21 +107,10 @@ void write_info_output(const std::string& out, const Hex_mesh& mesh, const Mesh_
 }
 
 Json base_complex_json(const std::string& path, const Loaded& l, const Base_complex_info& b) {
-  Json j;
-  j["file"] = path;
-  j["hexes"] = b.hexes;
-  j["nodes"] = b.nodes;
-  j["edges"] = b.edges;
-  j["faces"] = b.faces;
-  j["components"] = b.components;
-  j["blocks"] = b.blocks;
-  j["cut_surfaces"] = b.cut_surfaces;
-  j["singular_edges"] = b.singular_edges;
-  j["regular_edges"] = b.regular_edges;
-  j["euler"] = b.euler;
-  j["euler_mesh"] = b.euler_mesh;
-  j["valid"] = b.valid;
-  j["validity"] = b.validity;
+  Json j = {{"file", path}, {"hexes", b.hexes}, {"nodes", b.nodes}, {"edges", b.edges}, {"faces", b.faces},
+            {"components", b.components}, {"blocks", b.blocks}, {"cut_surfaces", b.cut_surfaces},
+            {"singular_edges", b.singular_edges}, {"regular_edges", b.regular_edges}, {"euler", b.euler},
+            {"euler_mesh", b.euler_mesh}, {"valid", b.valid}, {"validity", b.validity}};
   add_warnings_and_times(j, l, b.warnings, b.times);
   return j;
 }
@@ -257,30 +246,20 @@ static Json domains_json(const Domain_report& r) {
 }
 
 Json align_json(const std::string& in, const std::string& out, const Align_options& o, const Align_report& r) {
-  Json j;
-  j["file"] = in;
-  j["output"] = out;
-  j["order"] = o.search ? "search" : "greedy";
+  Json j = {{"file", in}, {"output", out}, {"order", o.search ? "search" : "greedy"}};
   if (o.max_removals != std::numeric_limits<std::size_t>::max()) j["p"] = o.max_removals;
   j["alpha"] = o.alpha;
-  j["hexes_before"] = r.hexes_before;
-  j["hexes_after"] = r.hexes_after;
-  j["hexes_after_removals"] = r.hexes_after_removals;
-  j["sheets_split"] = r.sheets_split;
-  j["candidates_at_start"] = r.candidates_at_start;
-  j["candidates_removed"] = r.candidates_removed;
-  j["components_before"] = r.components_before;
-  j["components_after"] = r.components_after;
-  j["ar"] = r.ar;
-  j["sj_before"] = {{"min", r.sj_before.min}, {"mean", r.sj_before.mean}};
-  j["sj_after"] = {{"min", r.sj_after.min}, {"mean", r.sj_after.mean}};
-  j["inverted_before"] = r.sj_before.inverted;
-  j["inverted_after"] = r.sj_after.inverted;
-  j["singularity_preserved"] = r.singularity_preserved;
-  j["components_confirmed"] = r.components_confirmed;
-  j["hausdorff_ratio"] = r.hausdorff_ratio;
-  j["feature_corners"] = r.feature_corners;
-  j["feature_curve_vertices"] = r.feature_curve_vertices;
+  // The Table 1 row and the checks, in this order.
+  j.update(Json{{"hexes_before", r.hexes_before}, {"hexes_after", r.hexes_after},
+                 {"hexes_after_removals", r.hexes_after_removals}, {"sheets_split", r.sheets_split},
+                 {"candidates_at_start", r.candidates_at_start}, {"candidates_removed", r.candidates_removed},
+                 {"components_before", r.components_before}, {"components_after", r.components_after},
+                 {"ar", r.ar}, {"sj_before", {{"min", r.sj_before.min}, {"mean", r.sj_before.mean}}},
+                 {"sj_after", {{"min", r.sj_after.min}, {"mean", r.sj_after.mean}}},
+                 {"inverted_before", r.sj_before.inverted}, {"inverted_after", r.sj_after.inverted},
+                 {"singularity_preserved", r.singularity_preserved},
+                 {"components_confirmed", r.components_confirmed}, {"hausdorff_ratio", r.hausdorff_ratio},
+                 {"feature_corners", r.feature_corners}, {"feature_curve_vertices", r.feature_curve_vertices}});
   Json steps = Json::array();
   for (const auto& s : r.steps)
     steps.push_back({{"width", s.width}, {"weight", s.weight}, {"hexes_after", s.hexes_after},
