@@ -19,6 +19,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_library(hexcmap_warnings INTERFACE)
   target_compile_options(hexcmap_warnings INTERFACE -Wall -Wextra -Wpedantic)
   # Only for its source list: the fuzzers build their own instrumented copy.
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../src/core core EXCLUDE_FROM_ALL)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../src/io io EXCLUDE_FROM_ALL)
 endif()
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/read_report.h"
 
 namespace hexcmap::fuzz {

@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(quality)
 add_subdirectory(cmap)
@@ -17,5 +18,5 @@ add_subdirectory(view)
 # The umbrella target users link.
 add_library(hexcmap INTERFACE)
 add_library(hexcmap::hexcmap ALIAS hexcmap)
-target_link_libraries(hexcmap INTERFACE hexcmap_io hexcmap_quality hexcmap_cmap
+target_link_libraries(hexcmap INTERFACE hexcmap_core hexcmap_io hexcmap_quality hexcmap_cmap
                                         hexcmap_singularity hexcmap_base_complex hexcmap_sheets hexcmap_collapse hexcmap_geometry hexcmap_align hexcmap_reparam hexcmap_optimize hexcmap_correction hexcmap_report hexcmap_generate hexcmap_view)

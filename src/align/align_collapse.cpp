@@ -369,8 +369,7 @@ Removal_trace remove_with_geometry(Hex_map& h, const Reference& ref, const Align
     geometry_seconds += since(t);
     if (g.quality.inverted > 0) {
       stage(o, name + " rolled back (" + std::to_string(g.quality.inverted) + " hexes left inverted); next candidate");
-      build_hex_map(before, h);
-      set_vertex_tags(h, before_tags);
+      rebuild_hex_map(h, before, before_tags);
       rejected.insert(std::move(one.steps.back().candidate));
       ++rolled_back;
       continue;
@@ -413,8 +412,7 @@ Alignment_run run_alignment(const Hex_mesh& start, const Vertex_tags& start_tags
   Alignment_run run;
   Hex_map h;
   Hex_mesh arrays = start;
-  build_hex_map(arrays, h);
-  set_vertex_tags(h, start_tags);
+  rebuild_hex_map(h, arrays, start_tags);
 
   stage(o, "removals");
   const auto t1 = Clock::now();

@@ -7,4 +7,4 @@ add_library(hexcmap_cmap
   split_nonmanifold.cpp  # no CGAL
   huge_page_allocator.cpp)  # no CGAL
 target_include_directories(hexcmap_cmap PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(hexcmap_cmap PUBLIC CGAL::CGAL hexcmap_io PRIVATE Threads::Threads hexcmap_warnings)
+target_link_libraries(hexcmap_cmap PUBLIC CGAL::CGAL hexcmap_core PRIVATE Threads::Threads hexcmap_warnings)

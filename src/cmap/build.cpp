@@ -141,4 +141,9 @@ Build_report build_dart_glued_hex_map(const Hex_mesh& mesh, const std::vector<st
   return report;
 }
 
+void rebuild_hex_map(Hex_map& map, Hex_mesh& arrays, const Vertex_tags& tags) {
+  build_hex_map(arrays, map);
+  set_vertex_tags(map, tags);
+}
+
 }  // namespace hexcmap

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap::detail {
 

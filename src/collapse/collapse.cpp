@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/edge_ring.h"
 #include "hexcmap/cmap/hex_index.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
@@ -22,16 +23,7 @@
 
 namespace hexcmap {
 
-namespace collapse_detail {
 
-void rebuild(Hex_map& map, Hex_mesh& arrays, const Vertex_tags& tags) {
-  build_hex_map(arrays, map);
-  set_vertex_tags(map, tags);
-}
-
-}  // namespace collapse_detail
-
-using collapse_detail::rebuild;
 using collapse_detail::place_merged_surface;
 using collapse_detail::place_stretched;
 
@@ -172,13 +164,7 @@ std::string contract_sheet(Hex_map& map, const Sheet& sheet, Tie tie = Tie::midp
   std::set<std::uint32_t> volume_seen;
   for (const Dart e : sheet.edges) {
     // Every dart of the edge's ring lies in a side quad of a sheet hex.
-    Dart start = e;
-    for (Dart x = e; !m.is_free(x, 3);) {
-      x = m.beta(x, 3, 2);
-      if (x == e) break;
-      start = x;
-    }
-    for (Dart x = start;;) {
+    for_each_around_edge(m, e, [&](Dart x) {
       for (const Dart y : {x, m.beta(x, 2)}) {
         if (side_seen.count(&*y)) continue;
         // Record the quad once (all its darts, both sides): it is reached
@@ -191,11 +177,7 @@ std::string contract_sheet(Hex_map& map, const Sheet& sheet, Tie tie = Tie::midp
         sides.push_back(m.beta(y, 1));  // perpendicular: survives the edge contractions
       }
       if (volume_seen.insert(hex_id(m, x)).second) volumes.push_back(m.beta(x, 1, 2));
-      const Dart z = m.beta(x, 2);
-      if (m.is_free(z, 3)) break;
-      x = m.beta(z, 3);
-      if (x == start) break;
-    }
+    });
   }
   for (const Dart e : sheet.edges) m.contract_cell<1>(e);
   for (const Dart f : sides) {
@@ -243,7 +225,7 @@ Collapse_report finish(Hex_map& map, Snapshot& snap, std::string reason, std::si
   r.vertices_before = vertices_before;
   r.reason = std::move(reason);
   if (!r.reason.empty()) {
-    rebuild(map, snap.arrays, snap.tags);  // roll back: the map as it was
+    rebuild_hex_map(map, snap.arrays, snap.tags);  // roll back: the map as it was
     r.rebuilt = true;
   }
   r.done = r.reason.empty();
@@ -348,7 +330,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
     const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
     if (inverted_middle > 0) {
       const Vertex_tags middle_tags = vertex_tags(h);
-      rebuild(h, snap.arrays, snap.tags);
+      rebuild_hex_map(h, snap.arrays, snap.tags);
       rebuilt = true;
       Snapshot again = take_snapshot(h);  // flags the boundary and singular vertices again
       // The chain's darts in the rebuilt map, by their ends' ids (kept by
@@ -373,7 +355,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
       if (why.empty() && summarize_quality(export_hex_mesh(h)).inverted < inverted_middle) {
         on_height_field = false;
       } else {
-        rebuild(h, middle_arrays, middle_tags);
+        rebuild_hex_map(h, middle_arrays, middle_tags);
       }
     }
   }

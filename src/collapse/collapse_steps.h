@@ -10,13 +10,9 @@
 
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/hex_map.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap::collapse_detail {
-
-/// Builds `map` afresh from `arrays` and puts the vertex tags back (flags
-/// and origins, which a build starts without).
-void rebuild(Hex_map& map, Hex_mesh& arrays, const Vertex_tags& tags);
 
 /// The height-field placement: the merged surface at merged_heights with
 /// the middle layer T/2 as goal.  Every vertex of a column is moved to the

@@ -95,8 +95,7 @@ Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invari
     after.hexes.push_back(second);
   }
   try {
-    build_hex_map(after, map);
-    set_vertex_tags(map, tags);
+    rebuild_hex_map(map, after, tags);
     const Singularity_structure s1 = extract_singularity(map);
     if (count_cells(map).euler() != invariants.euler) r.reason = "the Euler characteristic changed";
     else if (signature(s1, false) != invariants.signature) r.reason = "the singularity structure changed";
@@ -107,8 +106,7 @@ Refine_report refine_sheet(Hex_map& map, const Sheet& sheet, const Refine_invari
   }
   if (!r.reason.empty()) {
     Hex_mesh back = before;
-    build_hex_map(back, map);
-    set_vertex_tags(map, tags_before);
+    rebuild_hex_map(map, back, tags_before);
     r.midpoints.clear();
   }
   r.done = r.reason.empty();

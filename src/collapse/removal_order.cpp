@@ -14,7 +14,6 @@
 
 namespace hexcmap {
 
-using collapse_detail::rebuild;
 
 std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, const Candidate_key& removed) {
   std::set<Candidate_key> out;
@@ -147,7 +146,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
       for (std::size_t k = 0; k < candidates && collapses < o.max_collapses; ++k) {
         // Each trial on a fresh copy; candidate k of the same ranking.
         Hex_map trial;
-        rebuild(trial, state.arrays, state.tags);
+        rebuild_hex_map(trial, state.arrays, state.tags);
         const Singularity_structure ts = extract_singularity(trial);
         Base_complex tbc;
         extract_base_complex(trial, ts, tbc);
@@ -177,7 +176,7 @@ Removal_trace search_removals(Hex_map& h, const Search_options& o) {
   chosen.trace.greedy_components_after = greedy.trace.components_after;
   chosen.trace.stopped = keep_greedy ? "search: greedy order kept (" + greedy.trace.stopped + ")"
                                             : "search: " + std::to_string(collapses) + " trial collapses";
-  rebuild(h, chosen.arrays, chosen.tags);
+  rebuild_hex_map(h, chosen.arrays, chosen.tags);
   return chosen.trace;
 }
 

@@ -2,4 +2,4 @@
 # sheets) and random transforms / relabelings.  No CGAL.
 add_library(hexcmap_generate generators.cpp)
 target_include_directories(hexcmap_generate PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(hexcmap_generate PRIVATE hexcmap_warnings)
+target_link_libraries(hexcmap_generate PUBLIC hexcmap_core PRIVATE hexcmap_warnings)

@@ -11,4 +11,4 @@ add_library(hexcmap_io
   vtk.cpp)
 # Relative to this file, so that fuzz/ can build the module on its own.
 target_include_directories(hexcmap_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
-target_link_libraries(hexcmap_io PRIVATE hexcmap_warnings)
+target_link_libraries(hexcmap_io PUBLIC hexcmap_core PRIVATE hexcmap_warnings)

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/read_report.h"
 
 namespace hexcmap::io::detail {

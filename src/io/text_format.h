@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hexcmap/io/atomic_file.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap::io::detail {
 

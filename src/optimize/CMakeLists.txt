@@ -2,5 +2,5 @@
 # on plain arrays; oneTBB runs the domains of one colour in parallel.
 add_library(hexcmap_optimize domains.cpp)
 target_include_directories(hexcmap_optimize PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(hexcmap_optimize PUBLIC hexcmap_io hexcmap_quality hexcmap_volume_map
+target_link_libraries(hexcmap_optimize PUBLIC hexcmap_core hexcmap_quality hexcmap_volume_map
                       PRIVATE TBB::tbb hexcmap_warnings)

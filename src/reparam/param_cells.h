@@ -21,7 +21,7 @@
 #include <Eigen/SparseLU>
 
 #include "hexcmap/geometry/point_ops.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/reparam/mean_value.h"
 
 namespace hexcmap::param_cells {

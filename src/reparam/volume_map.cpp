@@ -65,7 +65,7 @@ void solve_region(const Hex_region& region, const std::vector<char>& fixed, std:
     nb.clear(), points.clear(), quads.clear();
     for (std::uint32_t s = star.start[v]; s < star.start[v + 1]; ++s) {
       const std::size_t p = star.at[s] / 8;
-      const int c = lattice_corner[star.at[s] % 8];  // its io/hex_mesh.h position
+      const int c = lattice_corner[star.at[s] % 8];  // its core/hex_mesh.h position
       if (mean_value) {
         for (const auto& side : hex_faces_outward) {
           if (std::find(side.begin(), side.end(), c) != side.end()) continue;

@@ -3,7 +3,7 @@
 
 #include <Eigen/Dense>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap::test {
 

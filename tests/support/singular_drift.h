@@ -2,7 +2,7 @@
 #pragma once
 
 #include "hexcmap/correction/correction.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 

@@ -47,7 +47,7 @@
 #include <vector>
 
 #include "hexcmap/correction/remove.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"

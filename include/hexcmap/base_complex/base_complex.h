@@ -52,7 +52,7 @@
 
 namespace hexcmap {
 
-/// The six directions of a hex's frame (io/hex_mesh.h axes).
+/// The six directions of a hex's frame (core/hex_mesh.h axes).
 enum class Direction : int { minus_x, plus_x, minus_y, plus_y, minus_z, plus_z };
 
 /// A dart of the quad on side `dir` of the hex of `frame` (read in that

@@ -8,7 +8,7 @@
 
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/cmap/hex_map.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 
@@ -43,6 +43,13 @@ struct Build_report {
 ///       mesh.points[i] with Vertex_data::id == i; map.hex_darts[h] is the
 ///       frame dart of hex h (hex_corners gives mesh.hexes[h]).
 Build_report build_hex_map(Hex_mesh& mesh, Hex_map& map);
+
+/// Builds `map` afresh from `arrays` and puts the vertex tags back (flags
+/// and origins, which a build starts without): how an operation that
+/// changed the map is undone from a snapshot of it (its export_hex_mesh
+/// and vertex_tags).
+/// \pre `arrays` builds (it did when the snapshot was taken)
+void rebuild_hex_map(Hex_map& map, Hex_mesh& arrays, const Vertex_tags& tags);
 
 /// Builds `map` from hexes glued by the caller: opposite[6 h + f] is the
 /// quad slot 6 h' + f' glued to quad f of hex h, or 0xffffffff on the

@@ -117,7 +117,7 @@ inline std::uint32_t vertex_id(const Lcc& m, Dart_const d) {
 inline std::uint32_t hex_id(const Lcc& m, Dart_const d) { return m.info(d).hex; }
 
 /// Local frame of a hex.  For a dart d, the hex of d is read as the unit cube
-/// of io/hex_mesh.h with d the dart of the bottom quad 0-1-2-3 that runs from
+/// of core/hex_mesh.h with d the dart of the bottom quad 0-1-2-3 that runs from
 /// corner 0 to corner 1:
 ///
 ///          7 ________ 6      c0 = v(d)            c1 = v(b1 d)
@@ -136,7 +136,7 @@ std::array<Dart, 8> hex_corner_darts(Lcc& m, Dart d);
 
 /// The dart of slot s (0..23) of the hex of `frame`, read in that frame:
 /// it lies in quad s / 4 of hex_faces_outward and runs between the corners
-/// of io/hex_mesh.h given by the slot (see include/hexcmap/cmap/local_hex.h); slot 0 is
+/// of core/hex_mesh.h given by the slot (see include/hexcmap/cmap/local_hex.h); slot 0 is
 /// `frame` itself.  Built maps label their darts with these slots relative
 /// to the frame dart (Dart_data::slot).
 Dart dart_at_slot(Lcc& m, Dart frame, int s);

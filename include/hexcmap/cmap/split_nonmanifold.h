@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 

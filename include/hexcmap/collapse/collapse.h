@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "hexcmap/cmap/hex_map.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/sheets/sheets.h"
 
 namespace hexcmap {

@@ -71,7 +71,7 @@
 #include <string>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/reparam/block_structure.h"
 
 namespace hexcmap {

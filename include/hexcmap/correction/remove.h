@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "hexcmap/correction/correction.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 

@@ -18,7 +18,7 @@
 
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
 namespace hexcmap {

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "hexcmap/io/atomic_file.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/input_error.h"
 #include "hexcmap/io/medit.h"
 #include "hexcmap/io/output_path.h"

@@ -6,7 +6,7 @@
 #include <vector>
 #include <cstdint>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_report.h"
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_report.h"
 

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/io/read_limits.h"
 #include "hexcmap/io/read_report.h"
 

@@ -45,7 +45,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/block_structure.h"
 

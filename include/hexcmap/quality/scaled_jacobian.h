@@ -1,7 +1,7 @@
 // hexcmap/quality/scaled_jacobian.h -- the scaled Jacobian of hexahedra.
 //
 // Formulas of Verdict (Stimpson et al. 2007, "The Verdict Geometric Quality
-// Library", hex scaled Jacobian).  Corners in io/hex_mesh.h order; corner i
+// Library", hex scaled Jacobian).  Corners in core/hex_mesh.h order; corner i
 // uses the edge vectors to its neighbours (a, b, c):
 //   0:(1,3,4) 1:(2,0,5) 2:(3,1,6) 3:(0,2,7) 4:(7,5,0) 5:(4,6,1) 6:(5,7,2) 7:(6,4,3)
 //   SJ_i = det[pa-pi, pb-pi, pc-pi] / (|pa-pi| |pb-pi| |pc-pi|)
@@ -20,7 +20,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 
@@ -33,7 +33,7 @@ inline constexpr double degenerate_value = -1.0;
 inline constexpr int hex_corner_neighbours[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
                                                     {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
 
-using Hex_points = std::array<Point3, 8>;  ///< a hex's corners in io/hex_mesh.h order
+using Hex_points = std::array<Point3, 8>;  ///< a hex's corners in core/hex_mesh.h order
 
 /// min over the 8 corner values (the paper's first author's code).
 double scaled_jacobian_corners(const Hex_points& p);

@@ -24,7 +24,7 @@
 // outputs).  It is held as the grid of its (a+1)(b+1)(c+1) vertex ids, x
 // fastest.  Lattice point (i, j, k) with 0 <= i <= a, ... is the vertex
 // at corner (i - i', j - j', k - k') of hex (i', j', k') of the grid; the
-// hexes of a block are oriented as io/hex_mesh.h's unit cube is: corner
+// hexes of a block are oriented as core/hex_mesh.h's unit cube is: corner
 // (dx, dy, dz) of a hex is its vertex lattice_corner[dx + 2 dy + 4 dz].
 // Blocks meet face to face: two blocks that share a B-face hold the same
 // vertex ids on it (in either orientation), and a B-face or a B-edge may be
@@ -39,11 +39,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 
 namespace hexcmap {
 
-/// Vertex position 0..7 of io/hex_mesh.h at corner (dx, dy, dz) of a hex:
+/// Vertex position 0..7 of core/hex_mesh.h at corner (dx, dy, dz) of a hex:
 /// lattice_corner[dx + 2 dy + 4 dz].  (It is its own inverse.)
 inline constexpr std::array<int, 8> lattice_corner = {0, 1, 3, 2, 4, 5, 7, 6};
 
@@ -66,7 +66,7 @@ struct Block_lattice {
 /// (its rules above).
 struct Block_partition {
   std::vector<std::uint32_t> block_of_hex;  ///< by hex of the mesh; blocks 0..B-1, each non-empty
-  /// Quads given as hex * 6 + side (io/hex_mesh.h's face order) that are block faces although the same
+  /// Quads given as hex * 6 + side (core/hex_mesh.h's face order) that are block faces although the same
   /// block lies on both sides (a block glued to itself across a cut); usually empty.
   std::vector<std::uint32_t> cut_quads;
 };

@@ -78,7 +78,7 @@
 #include <vector>
 
 #include "hexcmap/geometry/features.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/reparam/block_structure.h"
 
 namespace hexcmap {

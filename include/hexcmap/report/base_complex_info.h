@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hexcmap/cmap/build_error.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/reparam/block_structure.h"
 #include "hexcmap/report/mesh_info.h"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hexcmap/cmap/build_error.h"
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 
 namespace hexcmap {

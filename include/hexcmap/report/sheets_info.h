@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hexcmap/io/hex_mesh.h"
+#include "hexcmap/core/hex_mesh.h"
 #include "hexcmap/report/base_complex_info.h"
 
 namespace hexcmap {

@@ -44,7 +44,7 @@
     return [(v >> 16 & 255) / 255, (v >> 8 & 255) / 255, (v & 255) / 255];
   }
 
-  // Faces of a hex in io/hex_mesh.h's order, outward for a positive hex.
+  // Faces of a hex in core/hex_mesh.h's order, outward for a positive hex.
   var HEX_FACES = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [0, 4, 7, 3], [1, 2, 6, 5]];
 
   function sjColour(s) {  // red (<= 0) -> yellow (0.5) -> green-blue (1)

@@ -1,4 +1,4 @@
-// hexcmap/io/hex_mesh.h -- the plain array form of a hex mesh, as files hold it.
+// hexcmap/core/hex_mesh.h -- the plain array form of a hex mesh, as files hold it.
 //
 // A Hex_mesh is what the readers produce and the writers consume: points and
 // hexes as index arrays in VTK / MEDIT vertex order (below).  It carries no
