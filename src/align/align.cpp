@@ -14,6 +14,7 @@
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/geometry/features.h"
+#include "hexcmap/reparam/remesh.h"
 #include "hexcmap/singularity/singularity.h"
 
 namespace hexcmap {
@@ -97,6 +98,7 @@ std::string align_options_problem(const Align_options& o) {
     return "the geometry targets must be finite (hausdorff >= 0, scaled Jacobians in [-1, 1])";
   if (!o.search && (o.beam_width != 1 || o.max_collapses != Align_options{}.max_collapses))
     return "beam_width and max_collapses apply to the search order only";
+  if (o.target_hexes > max_target_hexes) return "target_hexes must be at most " + std::to_string(max_target_hexes);
   if (o.target_hexes != 0 && !o.optimize) return "target_hexes applies only with optimize (the geometry stages)";
   if (o.target_hexes != 0 && !o.refine && o.geometry == Align_geometry::collapse)
     return "target_hexes applies only with refine or the re-parameterization";

@@ -1,13 +1,16 @@
 #include "hexcmap/correction/remove.h"
 
 #include <chrono>
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
 #include "hexcmap/geometry/hex_rings.h"
 #include "hexcmap/geometry/smooth.h"
+#include "hexcmap/reparam/remesh.h"
 #include "hexcmap/geometry/untangle.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -90,7 +93,16 @@ void untangle_inverted(Hex_mesh& mesh, const Reference& reference) {
 
 }  // namespace
 
+std::string correction_removal_options_problem(const Correction_removal_options& o) {
+  if (!(std::isfinite(o.alpha) && o.alpha >= 0)) return "alpha must be a finite number >= 0";
+  if (o.target_hexes > max_target_hexes) return "target_hexes must be at most " + std::to_string(max_target_hexes);
+  if (o.correction.paths == 0) return "correction.paths must be at least 1";
+  return {};
+}
+
 Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_removal_options& options) {
+  if (const std::string problem = correction_removal_options_problem(options); !problem.empty())
+    throw std::invalid_argument("remove_by_correction: " + problem);
   const auto start = std::chrono::steady_clock::now();
   Correction_removal_report report;
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();

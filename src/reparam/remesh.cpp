@@ -1,6 +1,9 @@
 #include "hexcmap/reparam/remesh.h"
 
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/cmap/internal_error.h"
@@ -114,7 +117,18 @@ void finish_geometry(const Boundary_surface& surface, const Feature_curves& curv
 
 }  // namespace
 
+std::string remesh_options_problem(const Remesh_options& o) {
+  if (o.target_hexes > max_target_hexes)
+    return "target_hexes must be at most " + std::to_string(max_target_hexes);
+  if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) return "feature_angle must be in [0, 180] degrees";
+  if (!(std::isfinite(o.hausdorff_target) && o.hausdorff_target >= 0))
+    return "hausdorff_target must be a finite number >= 0";
+  return {};
+}
+
 Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o) {
+  if (const std::string problem = remesh_options_problem(o); !problem.empty())
+    throw std::invalid_argument("remesh: " + problem);
   const auto t0 = Clock::now();
   const auto stage = [&](const std::string& s) {
     if (o.stage) o.stage(s);

@@ -82,7 +82,7 @@ void add_align(CLI::App& app, Reading& rd, Writing& w, Align_command& a) {
       ->check(whole_in(0, std::numeric_limits<std::int64_t>::max()))
       ->group("Removal");
   c->add_option("--target-hexes", a.target_hexes, "hex count the re-parameterization aims at (default: the input's)")
-      ->check(whole_in(1, 1000000000))
+      ->check(whole_in(1, static_cast<std::int64_t>(max_target_hexes)))
       ->group("Geometry");
   add_feature_angle(c, a.options.feature_angle)->group("Geometry");
   c->add_flag("--no-optimize", a.no_optimize,
@@ -153,7 +153,7 @@ void add_remesh(CLI::App& app, Reading& rd, Writing& w, Remesh_command& m) {
                        rd);
   m.cmd->add_option("-o,--output", w.out, "re-meshed mesh (.mesh or .vtk)")->required()->group("Output");
   m.cmd->add_option("--target-hexes", m.target, "hex count to aim at (default: the input's)")
-      ->check(whole_in(1, 100000000));
+      ->check(whole_in(1, static_cast<std::int64_t>(max_target_hexes)));
   add_feature_angle(m.cmd, m.options.feature_angle);
   m.cmd->add_flag("--no-optimize", m.no_optimize,
                   "write the sampled positions as they are (no projection, untangling or smoothing)");

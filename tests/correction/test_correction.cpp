@@ -16,6 +16,7 @@
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/quality/scaled_jacobian.h"
+#include "hexcmap/reparam/remesh.h"
 #include "hexcmap/reparam/reparameterize.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/sheets_info.h"
@@ -101,6 +102,21 @@ TEST(CorrectionRemoval, ReachesTheAlignedPillowPairAfterRefining) {
   EXPECT_GE(r.refinements, 1u);
   EXPECT_EQ(analyze_base_complex(m).singularity_signature, signature);
   EXPECT_LT(singular_curve_drift(input, m), 1e-9 * 10);
+}
+
+TEST(CorrectionRemoval, TheLibraryRefusesOptionsOutOfRange) {
+  EXPECT_EQ(correction_removal_options_problem({}), "");
+  Correction_removal_options o;
+  o.alpha = std::nan("");
+  EXPECT_NE(correction_removal_options_problem(o), "");
+  o = {};
+  o.target_hexes = max_target_hexes + 1;
+  EXPECT_NE(correction_removal_options_problem(o), "");
+  o = {};
+  o.correction.paths = 0;
+  EXPECT_NE(correction_removal_options_problem(o), "");
+  Hex_mesh m = generate::grid(2, 2, 2);
+  EXPECT_THROW(remove_by_correction(m, o), std::invalid_argument);
 }
 
 TEST(CorrectionRemoval, StopsAtTheLimitAndKeepsTheInputWithoutCandidates) {

@@ -16,6 +16,7 @@
 #include "hexcmap/align/align.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/reparam/remesh.h"
 #include "test_support.h"
 
 namespace hexcmap {
@@ -203,6 +204,7 @@ TEST(Align, TheLibraryRefusesOptionsOutOfRangeOrOutOfTheirMode) {
   // The re-parameterization's count: target_hexes applies without refine.
   EXPECT_EQ(problem([](Align_options& o) { o.target_hexes = 10, o.refine = false; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.target_hexes = 10, o.optimize = false; }), "");
+  EXPECT_NE(problem([](Align_options& o) { o.target_hexes = max_target_hexes + 1; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.search = true, o.removal = Align_removal::correction; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.seed = 1, o.removal = Align_removal::collapse; }), "");
   EXPECT_NE(problem([](Align_options& o) { o.hausdorff_target = -1; }), "");

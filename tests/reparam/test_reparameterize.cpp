@@ -79,6 +79,24 @@ RC_GTEST_PROP(Reparameterize, AnAffineGridIsSampledByItsAffineMap, ()) {
   for (const Hex_vertices& h : out.mesh.hexes) RC_ASSERT(hex_volume(out.mesh, h) > 0);
 }
 
+TEST(Remesh, TheLibraryRefusesOptionsOutOfRange) {
+  EXPECT_EQ(remesh_options_problem({}), "");
+  const auto problem = [](auto change) {
+    Remesh_options o;
+    change(o);
+    return remesh_options_problem(o);
+  };
+  EXPECT_NE(problem([](Remesh_options& o) { o.target_hexes = max_target_hexes + 1; }), "");
+  EXPECT_NE(problem([](Remesh_options& o) { o.feature_angle = std::nan(""); }), "");
+  EXPECT_NE(problem([](Remesh_options& o) { o.feature_angle = 200; }), "");
+  EXPECT_NE(problem([](Remesh_options& o) { o.hausdorff_target = -1; }), "");
+  EXPECT_EQ(problem([](Remesh_options& o) { o.target_hexes = max_target_hexes; }), "");
+  Hex_mesh m = generate::grid(2, 2, 2), out;
+  Remesh_options bad;
+  bad.feature_angle = -1;
+  EXPECT_THROW(remesh(m, out, bad), std::invalid_argument);
+}
+
 TEST(Reparameterize, SizingTakesTheCountClosestToTheTarget) {
   Hex_mesh m = generate::grid(10, 10, 10);  // one block, one group per axis, delta = 10
   Reparam_report r;

@@ -173,7 +173,8 @@ struct Align_report {
 
 /// Why `options` cannot run, or "" when they can: a value out of its range
 /// (alpha and the targets finite, feature_angle in [0, 180], beam_width and
-/// max_collapses >= 1), or an option set for a mode it does not apply to
+/// max_collapses >= 1, target_hexes at most max_target_hexes of
+/// reparam/remesh.h), or an option set for a mode it does not apply to
 /// (beam_width / max_collapses without search; search or the collapse
 /// geometry with the correction removal; seed with the collapse removal;
 /// target_hexes without optimize, or with neither refine nor the

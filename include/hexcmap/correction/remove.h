@@ -47,6 +47,8 @@
 namespace hexcmap {
 
 /// How remove_by_correction runs (see the header comment).
+/// remove_by_correction's options; correction_removal_options_problem says
+/// which values it refuses.
 struct Correction_removal_options {
   std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
   double alpha = 6.0;            ///< of W (§4.3)
@@ -88,6 +90,11 @@ struct Correction_removal_report {
   std::vector<Hex_mesh> meshes;  ///< with keep_meshes: the mesh after each removal kept
   double seconds = 0;  ///< wall time of the loop
 };
+
+/// Why `options` cannot run, or "" when they can: alpha not a finite number
+/// >= 0, target_hexes above max_target_hexes (reparam/remesh.h), no Yen path
+/// to try (correction.paths 0).
+std::string correction_removal_options_problem(const Correction_removal_options& options);
 
 /// The loop of the header comment on `mesh`.
 /// \pre mesh builds into a valid hex mesh

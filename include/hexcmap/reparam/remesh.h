@@ -35,7 +35,12 @@
 
 namespace hexcmap {
 
-/// How remesh runs (see the header comment).
+/// The most hexes a re-parameterization aims at: its arrays and the output
+/// file stay within a few GB.
+constexpr std::size_t max_target_hexes = 100'000'000;
+
+/// How remesh runs (see the header comment); remesh_options_problem says
+/// which values it refuses.
 struct Remesh_options {
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
   double feature_angle = 35.0;   ///< degrees; see detect_features
@@ -82,10 +87,16 @@ struct Remesh_report {
   ///@}
 };
 
+/// Why `options` cannot run, or "" when they can: target_hexes above
+/// max_target_hexes, feature_angle outside [0, 180] degrees, a
+/// hausdorff_target that is not a finite number >= 0.
+std::string remesh_options_problem(const Remesh_options& options);
+
 /// Re-meshes `input` into `output` as the header comment describes.
 /// \pre `input` builds (build_hex_map throws Build_error otherwise; a wholly
 ///      mirrored input is re-oriented in place)
-/// \throws Build_error on an input that is not a manifold hex mesh;
+/// \throws std::invalid_argument when remesh_options_problem(options) is not "";
+///         Build_error on an input that is not a manifold hex mesh;
 ///         Internal_error when its base-complex cannot be built
 /// \post report.problem is "" or says which check `output` failed
 Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& options = {});
