@@ -50,7 +50,7 @@ Record cmap := {
 (* local_hex::next: position i of quad f goes to i + 1 mod 4. *)
 Definition slot_b1 (s : nat) : nat := 4 * (s / 4) + (s mod 4 + 1) mod 4.
 Definition slot_b0 (s : nat) : nat := 4 * (s / 4) + (s mod 4 + 3) mod 4.
-(* local_hex::beta2, computed from hex_faces_outward (io/hex_mesh.h). *)
+(* local_hex::beta2, computed from hex_faces_outward (core/hex_mesh.h). *)
 Definition b2_table : list nat :=
   [11; 23; 15; 16; 18; 13; 21; 9; 19; 7; 20; 0; 22; 5; 17; 2; 3; 14; 4; 8; 10; 6; 12; 1].
 Definition slot_b2 (s : nat) : nat := nth s b2_table 0.

@@ -30,7 +30,10 @@
 (*  the change of chi is the tally's defect ([euler_change_predicted]) and   *)
 (*  [generic_sheet] keeps chi ([generic_sheet_euler]).                       *)
 (*  NOT proved: [cells_as_predicted] itself (it is checked on every case of  *)
-(*  the differential test, not proved).                                      *)
+(*  the differential test).  It is not true for every collapse: the slit     *)
+(*  map of Sheet_cells.v breaks it, and a generic sheet there changes chi    *)
+(*  ([generic_collapse_can_change_euler]); Sheet_cells.v proves its face     *)
+(*  line and derives it from two connectivity properties.                    *)
 (* ========================================================================= *)
 
 From Coq Require Import Arith Lia List Bool ZArith.
@@ -191,7 +194,8 @@ Qed.
 (* The cells after the collapse are the untouched cells and the surviving
    merged classes: V' = V - vnodes + vsurv, and so for E and F (the p
    parallel edges and the s side faces go entirely).  This is the statement
-   the differential test checks on every collapsed case; it is NOT proved. *)
+   the differential test checks on every collapsed case; it is NOT proved,
+   and it fails on the slit map of Sheet_cells.v. *)
 Definition cells_as_predicted (m m' : cmap) (t : tally) : Prop :=
   n_vertices m' + t_vnodes t = n_vertices m + t_vsurv t /\
   n_edges m' + t_par t + t_enodes t = n_edges m + t_esurv t /\
