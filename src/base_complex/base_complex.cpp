@@ -6,6 +6,7 @@
 
 #include "hexcmap/cmap/local_hex.h"
 #include "hexcmap/cmap/build.h"
+#include "hexcmap/cmap/edge_ring.h"
 #include "hexcmap/cmap/hex_index.h"
 #include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/cmap/topology.h"
@@ -34,51 +35,47 @@ constexpr std::array<int, 3> corner_coords(int c) {
 using Idx = Hex_index::Idx;
 constexpr Idx no_dart = Hex_index::no_dart;
 
-/// The index forms of side_dart and neighbour_frame (same betas).
+/// The beta words of side_dart and neighbour_frame, on any map with a
+/// variadic beta: the CGAL map (Lcc, darts) and its index form (Index_view).
+template <class Map, class D>
+D frame_side(Map& m, D f, Direction d) {
+  switch (d) {
+    case Direction::minus_z: return f;
+    case Direction::minus_y: return m.beta(f, 2);
+    case Direction::plus_x: return m.beta(f, 1, 2);
+    case Direction::minus_x: return m.beta(f, 0, 2);
+    case Direction::plus_y: return m.beta(f, 1, 1, 2);
+    case Direction::plus_z: return m.beta(f, 2, 1, 1, 2);
+  }
+  return f;
+}
+
+/// \copydoc frame_side
+template <class Map, class D>
+D frame_neighbour(Map& m, D f, Direction d) {
+  switch (d) {
+    case Direction::plus_x: return m.beta(f, 1, 2, 3, 2, 1);
+    case Direction::minus_x: return m.beta(f, 0, 2, 3, 2, 0);
+    case Direction::plus_y: return m.beta(f, 1, 1, 2, 3, 2);
+    case Direction::minus_y: return m.beta(f, 2, 3, 2, 1, 1);
+    case Direction::plus_z: return m.beta(f, 2, 1, 1, 2, 3);
+    case Direction::minus_z: return m.beta(f, 3, 2, 1, 1, 2);
+  }
+  return f;
+}
+
+/// The index forms of side_dart and neighbour_frame.
 struct Index_view : Hex_index_view {
   using Hex_index_view::Hex_index_view;
-  Idx side_dart(Idx f, Direction d) const {
-    switch (d) {
-      case Direction::minus_z: return f;
-      case Direction::minus_y: return b2(f);
-      case Direction::plus_x: return beta(f, 1, 2);
-      case Direction::minus_x: return beta(f, 0, 2);
-      case Direction::plus_y: return beta(f, 1, 1, 2);
-      case Direction::plus_z: return beta(f, 2, 1, 1, 2);
-    }
-    return f;
-  }
-  Idx neighbour_frame(Idx f, Direction d) const {
-    switch (d) {
-      case Direction::plus_x: return beta(f, 1, 2, 3, 2, 1);
-      case Direction::minus_x: return beta(f, 0, 2, 3, 2, 0);
-      case Direction::plus_y: return beta(f, 1, 1, 2, 3, 2);
-      case Direction::minus_y: return beta(f, 2, 3, 2, 1, 1);
-      case Direction::plus_z: return beta(f, 2, 1, 1, 2, 3);
-      case Direction::minus_z: return beta(f, 3, 2, 1, 1, 2);
-    }
-    return f;
-  }
+  Idx side_dart(Idx f, Direction d) const { return frame_side(*this, f, d); }
+  Idx neighbour_frame(Idx f, Direction d) const { return frame_neighbour(*this, f, d); }
 };
 
 /// One dart per hex around the edge of d, all with the origin of d, in
 /// rotation order (from a boundary side when the edge is on the boundary).
 std::vector<Idx> around_edge(const Index_view& g, Idx d) {
-  // Rewind (x -> beta3 then beta2) to a 3-free side, or stop after a full turn.
-  Idx start = d;
-  for (Idx x = d; !g.free3(x);) {
-    x = g.b2(g.b3(x));
-    if (x == d) break;
-    start = x;
-  }
   std::vector<Idx> r;
-  for (Idx x = start;;) {
-    r.push_back(x);
-    const Idx y = g.b2(x);
-    if (g.free3(y)) break;
-    x = g.b3(y);
-    if (x == start) break;
-  }
+  for_each_around_edge(g, d, [&](Idx x) { r.push_back(x); });
   return r;
 }
 
@@ -460,29 +457,9 @@ void Base_complex::clear() {
   h_beta3.clear();
 }
 
-Dart side_dart(Lcc& m, Dart f, Direction dir) {
-  switch (dir) {
-    case Direction::minus_z: return f;
-    case Direction::minus_y: return m.beta(f, 2);
-    case Direction::plus_x: return m.beta(f, 1, 2);
-    case Direction::minus_x: return m.beta(f, 0, 2);
-    case Direction::plus_y: return m.beta(f, 1, 1, 2);
-    case Direction::plus_z: return m.beta(f, 2, 1, 1, 2);
-  }
-  return f;
-}
+Dart side_dart(Lcc& m, Dart f, Direction dir) { return frame_side(m, f, dir); }
 
-Dart neighbour_frame(Lcc& m, Dart f, Direction dir) {
-  switch (dir) {
-    case Direction::plus_x: return m.beta(f, 1, 2, 3, 2, 1);
-    case Direction::minus_x: return m.beta(f, 0, 2, 3, 2, 0);
-    case Direction::plus_y: return m.beta(f, 1, 1, 2, 3, 2);
-    case Direction::minus_y: return m.beta(f, 2, 3, 2, 1, 1);
-    case Direction::plus_z: return m.beta(f, 2, 1, 1, 2, 3);
-    case Direction::minus_z: return m.beta(f, 3, 2, 1, 1, 2);
-  }
-  return f;
-}
+Dart neighbour_frame(Lcc& m, Dart f, Direction dir) { return frame_neighbour(m, f, dir); }
 
 void extract_base_complex(Hex_map& h, const Singularity_structure& s, Base_complex& bc) {
   Lcc& m = h.lcc;

@@ -1,5 +1,6 @@
 // hexcmap/cmap/edge_ring.h -- the walk around an edge of a hex 3-map, the
-// one every module uses (sheets, collapse, singularity, validity).
+// one every module uses (sheets, collapse, singularity, validity, and the
+// base-complex on its index view, cmap/hex_index.h).
 //
 // The darts of an edge with one origin form its ring: x -> beta3(beta2(x))
 // keeps the origin and steps to the next hex around the edge.  Around a
@@ -12,7 +13,8 @@ namespace hexcmap {
 /// The first dart of the ring of `d`'s edge: a dart with 3-free beta3 (a
 /// boundary side) when the edge is on the boundary, else `d`.  Works on any
 /// CGAL 3-map (`Map` a Linear_cell_complex or Combinatorial_map, const for
-/// a `D` that is its Dart_const_handle).
+/// a `D` that is its Dart_const_handle) and on a Hex_index_view (`D` its
+/// Idx): whatever has beta(d, i, ...) and is_free(d, i).
 template <class Map, class D>
 D edge_ring_start(Map& m, D d) {
   D start = d;

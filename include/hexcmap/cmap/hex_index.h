@@ -43,6 +43,9 @@ class Hex_index_view {
   static Idx b2(Idx x) { return x - x % 24 + local_hex::beta2[x % 24]; }  ///< beta2, inside the hex
   Idx b3(Idx x) const { return twin_[x]; }  ///< beta3: Hex_index::no_dart where x is 3-free
   bool free3(Idx x) const { return twin_[x] == Hex_index::no_dart; }  ///< whether x is 3-free
+  /// Whether x is i-free, as CGAL's is_free (only beta3 can be free), so
+  /// that the walks of cmap/edge_ring.h run on the view too.
+  bool is_free(Idx x, int i) const { return i == 3 && free3(x); }
   std::size_t size() const { return twin_.size(); }  ///< the number of darts (24 per hex)
   /// Quad side index 6 hex + face of dart x.
   static std::size_t side(Idx x) { return 6 * (x / 24) + x % 24 / 4; }

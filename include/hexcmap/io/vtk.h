@@ -11,6 +11,11 @@
 
 namespace hexcmap::io {
 
+/// Throws the Input_error parse_vtk throws for a first line that is not a
+/// legacy VTK header, if the first bytes of a file show it (a prefix holding
+/// the first line, or 256 bytes with no newline).
+void check_vtk_start(std::string_view start, const std::string& name);
+
 /// Parses the bytes of a legacy VTK file (the contents of a .vtk file).
 ///
 /// Accepted: header "# vtk DataFile Version X.Y" (2.0 and 3.0; 1.x and 4.x
@@ -50,11 +55,6 @@ namespace hexcmap::io {
 ///         is bounded by a small multiple of bytes.size().
 Hex_mesh parse_vtk(std::string_view bytes, const std::string& name,
                    Read_report* report = nullptr, const Read_limits& limits = {});
-
-/// Throws the Input_error parse_vtk throws for a first line that is not a
-/// legacy VTK header, if the first bytes of a file show it (a prefix holding
-/// the first line, or 256 bytes with no newline).
-void check_vtk_start(std::string_view start, const std::string& name);
 
 /// One CELL_DATA scalar array for write_vtk: a value per hex, then optionally
 /// a value per polyline.
