@@ -10,6 +10,7 @@
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/quality/scaled_jacobian.h"

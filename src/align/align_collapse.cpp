@@ -16,6 +16,7 @@
 
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/collapse/refine.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"

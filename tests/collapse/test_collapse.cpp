@@ -7,6 +7,7 @@
 #include "hexcmap/base_complex/base_complex.h"
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/sheets/sheets.h"

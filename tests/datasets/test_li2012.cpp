@@ -14,6 +14,7 @@
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/report/base_complex_info.h"
 #include "hexcmap/report/mesh_info.h"

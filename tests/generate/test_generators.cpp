@@ -9,6 +9,7 @@
 
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "test_support.h"

@@ -17,6 +17,7 @@
 #include "hexcmap/cmap/topology.h"
 #include "hexcmap/cmap/validity.h"
 #include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/io/vtk.h"
 #include "test_support.h"

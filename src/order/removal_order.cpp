@@ -1,4 +1,4 @@
-// src/collapse/removal_order.cpp -- the orders in which base-complex
+// src/order/removal_order.cpp -- the orders in which base-complex
 // sheets are removed by collapse: the greedy loop of §4.1
 // (remove_candidates: the top-ranked candidate first, falling back to the
 // next when a collapse is refused or rolled back) and the beam search over
@@ -6,14 +6,12 @@
 // across a removal.
 #include <algorithm>
 
-#include "collapse_steps.h"
 #include "hexcmap/cmap/build.h"
 #include "hexcmap/cmap/topology.h"
-#include "hexcmap/collapse/collapse.h"
+#include "hexcmap/order/removal_order.h"
 #include "hexcmap/singularity/singularity.h"
 
 namespace hexcmap {
-
 
 std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, const Candidate_key& removed) {
   std::set<Candidate_key> out;
