@@ -85,12 +85,17 @@ def remesh_table(args):
     print()
 
 
+def align_run(args, name, kind, options):
+    """`hexcmap align MESH OPTIONS --json` on the mesh `name`, cached as align-KIND-NAME."""
+    return run(args, args.cache, f"align-{kind}-" + name.replace(" ", "_"),
+               ["align", mesh_file(args.datasets, name)] + options)
+
+
 def align_table(args):
     print("| mesh | components | geometry kept | hexes (collapse → re-param.) | SJ min/mean collapse | SJ min/mean re-param. | Hausdorff collapse / re-param. | inverted | seconds (re-param.) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in ALIGN:
-        j = run(args, args.cache, "align-collapse-" + name.replace(" ", "_"),
-                ["align", mesh_file(args.datasets, name), "--removal", "collapse"])
+        j = align_run(args, name, "collapse", ["--removal", "collapse"])
         c = j["collapse_geometry"]
         print(f"| {name} | {j['components_before']} → {j['components_after']} | {j['geometry']} | "
               f"{j['hexes_before']}: {c['hexes']} → {j['hexes_after']} | {c['sj']['min']:.3f} / {c['sj']['mean']:.3f} | "
@@ -105,8 +110,7 @@ def search_table(args):
     print("| mesh | components | collapse geometry: hexes; SJ min / mean; inverted; Hausdorff | output: hexes; SJ min / mean; Hausdorff | seconds | stopped |")
     print("|---|---|---|---|---|---|")
     for name in SEARCH:
-        j = run(args, args.cache, "align-search-" + name.replace(" ", "_"),
-                ["align", mesh_file(args.datasets, name), "--order", "search"])
+        j = align_run(args, name, "search", ["--order", "search"])
         c = j["collapse_geometry"]
         print(f"| {name} | {j['components_before']} → {j['components_after']} | {c['hexes']}; {c['sj']['min']:.3f} / "
               f"{c['sj']['mean']:.3f}; {c['inverted']}; {c['hausdorff_ratio']:.4f} | {j['hexes_after']}; "
@@ -120,8 +124,7 @@ def correction_table(args):
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in CORRECTION:
         for removal in ("collapse", "correction"):
-            key = "align-" + removal + "-" + name.replace(" ", "_")
-            j = run(args, args.cache, key, ["align", mesh_file(args.datasets, name), "--removal", removal])
+            j = align_run(args, name, removal, ["--removal", removal])
             c = j.get("correction")
             patches = "-"
             skipped = ""

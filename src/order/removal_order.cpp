@@ -29,8 +29,7 @@ std::set<Candidate_key> keys_after_removal(const std::set<Candidate_key>& keys, 
 }
 
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha,
-                                const Removal_progress& progress, const std::set<Candidate_key>& skip,
-                                Merge_placement placement) {
+                                const Removal_progress& progress, const std::set<Candidate_key>& skip) {
   Removal_trace trace;
   // Candidates whose collapse failed (ids survive a rebuild), and those the
   // caller skips.
@@ -69,7 +68,7 @@ Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alp
         for (const Dart d : block_hexes(bc, h, block)) key.push_back(hex_id(h.lcc, d));
       std::sort(key.begin(), key.end());
       if (failed.count(key)) continue;
-      const Collapse_report r = collapse_base_complex_sheet(h, bc, b, placement);
+      const Collapse_report r = collapse_base_complex_sheet(h, bc, b);
       if (r.done) {
         trace.steps.push_back({b.width, h.number_of_hexes(), 0, b.weight, std::move(key)});
         failed.clear();  // the removal renumbered the hexes: old keys name nothing now

@@ -64,8 +64,7 @@ struct Removal_trace {
 using Removal_progress = std::function<void(const Removal_step&, std::size_t removals)>;
 /// Runs the loop described at Removal_progress on `h`.
 Removal_trace remove_candidates(Hex_map& h, std::size_t max_removals, double alpha = 6.0,
-                                const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {},
-                                Merge_placement placement = Merge_placement::height_field);
+                                const Removal_progress& progress = {}, const std::set<Candidate_key>& skip = {});
 
 /// `--order search`: a beam search over removal orders.  From each of the
 /// `beam_width` best states (fewest components, then lowest sum of W) every
