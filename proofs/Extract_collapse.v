@@ -16,4 +16,4 @@ Extract Constant Nat.div => "(fun n m -> if m = 0 then 0 else n / m)".
 Extract Constant Nat.modulo => "(fun n m -> if m = 0 then n else n mod m)".
 Extract Constant Nat.sub => "(fun n m -> Stdlib.max 0 (n - m))".
 Extraction "sheet_collapse_model.ml" collapse check_hex_map sheet_class vertex_rep edge_rep
-  sheet_tally generic_sheet.
+  sheet_tally generic_sheet vertex_classes_connectedb edge_classes_connectedb euler_check checked_collapse.

@@ -48,10 +48,17 @@
 (*    [cells_as_predicted] nor "generic keeps chi" holds for every collapse  *)
 (*    ([cells_as_predicted_not_general], [generic_euler_not_general]), and   *)
 (*    the vertex and edge connectivity fail there ([slit_not_connected]).    *)
+(*  * the checked collapse keeps chi, with nothing assumed: the checks      *)
+(*    [vertex_classes_connectedb], [edge_classes_connectedb] of             *)
+(*    Sheet_euler.v imply the two properties                                 *)
+(*    ([vertex_classes_connectedb_spec], [edge_classes_connectedb_spec]), so *)
+(*    [euler_check] keeps chi ([euler_check_keeps_euler]) and every result   *)
+(*    of [checked_collapse] is a hex map with the sheet's hexes gone and the *)
+(*    chi of the map before ([checked_collapse_correct]); it refuses the     *)
+(*    slit map ([slit_checked_refused]).                                     *)
 (*  NOT proved (and false in general): [vertex_classes_connected] and        *)
-(*  [edge_classes_connected].  A hypothesis on the neighbourhood of the      *)
-(*  sheet (no slit: the outside hexes around each parallel edge end and each *)
-(*  cap edge stay joined) would be needed to derive them.                    *)
+(*  [edge_classes_connected] under [sheet_ok] alone; [checked_collapse]      *)
+(*  checks them on its result.                                               *)
 (* ========================================================================= *)
 
 From Coq Require Import Arith Lia List Bool Relations.
@@ -2261,4 +2268,135 @@ Proof.
   destruct generic_collapse_can_change_euler as [m0 [e [c [m' [E [_ [_ N]]]]]]].
   pose proof (cells_as_predicted_connected _ _ _ Ok CV CE) as P.
   unfold cells_as_predicted in P. destruct P as [P _]. vm_compute in P. discriminate.
+Qed.
+
+(* ------------------------------------------------------------------------- *)
+(*  17. The checked collapse keeps chi, with nothing assumed                 *)
+(* ------------------------------------------------------------------------- *)
+
+(* What class_connectedb (Sheet_euler.v) checks: one dart x0 that lives in
+   the result and whose orbit holds every living dart of the class. *)
+Lemma class_connectedb_spec : forall (live' : nat -> bool) orb orb' z,
+  class_connectedb live' orb orb' z = true -> forall x, In x (orb z) -> live' x = true ->
+  exists x0, live' x0 = true /\ forall y, In y (orb z) -> live' y = true -> In y (orb' x0).
+Proof.
+  intros live' orb orb' z H x Hx Lx. unfold class_connectedb in H.
+  destruct (filter live' (orb z)) as [|x0 s] eqn:F.
+  - assert (I : In x (filter live' (orb z))) by (apply filter_In; split; assumption).
+    rewrite F in I. destruct I.
+  - assert (I0 : In x0 (filter live' (orb z))) by (rewrite F; left; reflexivity).
+    apply filter_In in I0 as [_ L0]. exists x0. split; [exact L0|].
+    intros y Hy Ly. rewrite forallb_forall in H. apply mem_In, H. rewrite <- F. apply filter_In. split; assumption.
+Qed.
+
+(* Two living darts of a checked merged class are in one orbit of the
+   result. *)
+Lemma connectedb_joins : forall (lv : nat -> bool) N step (orb : nat -> list nat) z x y,
+  orb_ok lv N step -> class_connectedb lv orb (orbit_of step N) z = true ->
+  In x (orb z) -> In y (orb z) -> lv x = true -> lv y = true -> In y (orbit_of step N x).
+Proof.
+  intros lv N step orb z x y Okr H Hx Hy Lx Ly.
+  destruct (class_connectedb_spec _ _ _ _ H x Hx Lx) as [x0 [L0 H0]].
+  destruct (orb_facts _ _ _ Okr x0 L0) as [_ [_ [_ [F _]]]].
+  destruct (F x (H0 x Hx Lx)) as [_ [S _]]. apply S, (H0 y Hy Ly).
+Qed.
+
+(* The four orbit steps the connectivity checks walk are orbit steps. *)
+Lemma check_orbs_ok : forall m e c, sheet_ok m e c ->
+  let m' := contract_sheet m c in
+  orb_ok (live m') (n_darts m') (vertex_step m') /\ orb_ok (live m') (n_darts m') (edge_step m') /\
+  orb_ok (live m) (n_darts m) (vmerge_step m c) /\ orb_ok (live m) (n_darts m) (emerge_step m c (sheet_hexes c)).
+Proof.
+  intros m e c Ok m'. assert (Hm : hex_map m) by apply Ok.
+  assert (Hm' : hex_map m') by apply (contract_sheet_hex_map m e c Ok).
+  assert (B : forall x, live m x = true -> x < n_darts m) by (destruct Hm as [B _]; exact B).
+  assert (B' : forall x, live m' x = true -> x < n_darts m') by (destruct Hm' as [B' _]; exact B').
+  split; [split; [exact B'|split; [apply (vertex_step_live _ Hm')|apply (vertex_step_sym _ Hm')]]|].
+  split; [split; [exact B'|split; [apply (edge_step_live _ Hm')|apply (edge_step_sym _ Hm')]]|].
+  split; [split; [exact B|split; [apply (vmerge_step_live m e c Ok)|apply (vmerge_step_sym m e c Ok)]]|].
+  split; [exact B|split; [apply (emerge_step_live m e c Ok)|apply (emerge_step_sym m e c Ok)]].
+Qed.
+
+Theorem vertex_classes_connectedb_spec : forall m e c, sheet_ok m e c ->
+  vertex_classes_connectedb m c = true -> vertex_classes_connected m c.
+Proof.
+  intros m e c Ok Hb x y Lx' Ly' Hy. destruct (check_orbs_ok m e c Ok) as [OkM' [_ [OkV _]]].
+  destruct (survivor m e c Ok x Lx') as [Lx _].
+  destruct (existsb (fun z => mem z c) (orbit_of (vertex_step m) (n_darts m) x)) eqn:Q.
+  - apply existsb_exists in Q as [z [Hz Cz]]. apply mem_In in Cz.
+    destruct (orb_facts _ _ _ OkV x Lx) as [Xx [_ [_ [F _]]]].
+    destruct (F z (vertex_in_vmerge m e c Ok x Lx z Hz)) as [_ [Same _]].
+    unfold vertex_classes_connectedb in Hb. cbv zeta in Hb. rewrite forallb_forall in Hb.
+    exact (connectedb_joins _ _ _ _ z x y OkM' (Hb z Cz) (proj1 (Same x) Xx) (proj1 (Same y) Hy) Lx' Ly').
+  - assert (U : forall z, In z (orbit_of (vertex_step m) (n_darts m) x) -> ~ In z c).
+    { intros z Hz Cz. assert (T : existsb (fun z => mem z c) (orbit_of (vertex_step m) (n_darts m) x) = true)
+        by (apply existsb_exists; exists z; split; [exact Hz|apply mem_In, Cz]).
+      congruence. }
+    destruct (untouched_vertex_kept m e c Ok x Lx U) as [_ E].
+    apply (proj2 (E y)), (vmerge_untouched m e c Ok x Lx U), Hy.
+Qed.
+
+Theorem edge_classes_connectedb_spec : forall m e c, sheet_ok m e c ->
+  edge_classes_connectedb m c = true -> edge_classes_connected m c.
+Proof.
+  intros m e c Ok Hb x y Lx' Ly' Hy. destruct (check_orbs_ok m e c Ok) as [_ [OkM' [_ OkE]]].
+  set (hs := sheet_hexes c) in *.
+  destruct (survivor m e c Ok x Lx') as [Lx _].
+  set (t := fun z => mem z c || side_dart c hs m z).
+  destruct (existsb t (orbit_of (edge_step m) (n_darts m) x)) eqn:Q.
+  - apply existsb_exists in Q as [z [Hz Tz]].
+    assert (Cz : In z (c ++ side_darts m c hs)).
+    { apply in_app_iff. unfold t in Tz. apply orb_prop in Tz as [Tz|Tz]; [left; apply mem_In, Tz|].
+      right. apply (side_darts_In m e c Ok), Tz. }
+    destruct (orb_facts _ _ _ OkE x Lx) as [Xx [_ [_ [F _]]]].
+    destruct (F z (edge_in_emerge m e c Ok x Lx z Hz)) as [_ [Same _]].
+    unfold edge_classes_connectedb in Hb. cbv zeta in Hb. rewrite forallb_forall in Hb.
+    exact (connectedb_joins _ _ _ _ z x y OkM' (Hb z Cz) (proj1 (Same x) Xx) (proj1 (Same y) Hy) Lx' Ly').
+  - assert (U : forall z, In z (orbit_of (edge_step m) (n_darts m) x) -> ~ In z c /\ side_dart c hs m z = false).
+    { intros z Hz.
+      assert (Tz : t z = false).
+      { destruct (t z) eqn:T; [|reflexivity].
+        assert (T' : existsb t (orbit_of (edge_step m) (n_darts m) x) = true)
+          by (apply existsb_exists; exists z; split; [exact Hz|exact T]).
+        congruence. }
+      unfold t in Tz. apply orb_false_iff in Tz as [C S]. split; [apply mem_false, C|exact S]. }
+    destruct (untouched_edge_kept m e c Ok x Lx U) as [_ E].
+    apply (proj2 (E y)), (emerge_untouched m e c Ok x Lx U), Hy.
+Qed.
+
+(* The structure check implies chi kept: a generic sheet whose merged vertex
+   and edge classes do not split. *)
+Theorem euler_check_keeps_euler : forall m e c, sheet_ok m e c ->
+  euler_check m c = true -> euler (contract_sheet m c) = euler m.
+Proof.
+  intros m e c Ok H. unfold euler_check in H. apply andb_prop in H as [H CE]. apply andb_prop in H as [G CV].
+  apply (generic_connected_euler m e c Ok); [apply (vertex_classes_connectedb_spec m e c Ok CV)
+                                            |apply (edge_classes_connectedb_spec m e c Ok CE)|exact G].
+Qed.
+
+Lemma checked_collapse_passed : forall m0 e c m', checked_collapse m0 e = Collapsed c m' ->
+  collapse m0 e = Collapsed c m' /\ euler_check (as_read m0) c = true.
+Proof.
+  intros m0 e c m' E. unfold checked_collapse in E.
+  destruct (collapse m0 e) as [k|c1 m1]; [discriminate|].
+  destruct (euler_check (as_read m0) c1) eqn:G; [|discriminate]. injection E as <- <-. split; [reflexivity|exact G].
+Qed.
+
+(* The checked collapse, with nothing assumed: the result is a hex 3-map,
+   exactly the sheet's hexes go, and the Euler characteristic is kept. *)
+Theorem checked_collapse_correct : forall m0 e c m', checked_collapse m0 e = Collapsed c m' ->
+  hex_map m' /\ n_hexes m' + length (sheet_hexes c) = n_hexes (as_read m0) /\ euler m' = euler (as_read m0).
+Proof.
+  intros m0 e c m' E. destruct (checked_collapse_passed m0 e c m' E) as [C G].
+  destruct (collapse_keeps_hex_map m0 e c m' C) as [_ [Ok [-> Hm']]].
+  split; [exact Hm'|split; [apply (collapse_hex_count_drops m0 e c _ C)|]].
+  apply (euler_check_keeps_euler _ e c Ok G).
+Qed.
+
+(* The check refuses the slit map, whose unchecked collapse changes chi. *)
+Theorem slit_checked_refused : checked_collapse slit_map slit_e = Refused 8.
+Proof.
+  unfold checked_collapse. rewrite slit_collapse.
+  assert (G : euler_check (as_read slit_map) slit_class = false) by (vm_compute; reflexivity).
+  rewrite G. reflexivity.
 Qed.

@@ -33,7 +33,9 @@
 (*  the differential test).  It is not true for every collapse: the slit     *)
 (*  map of Sheet_cells.v breaks it, and a generic sheet there changes chi    *)
 (*  ([generic_collapse_can_change_euler]); Sheet_cells.v proves its face     *)
-(*  line and derives it from two connectivity properties.                    *)
+(*  line, derives it from two connectivity properties, and proves chi kept  *)
+(*  by [checked_collapse] (section 6 here: [collapse] refused unless         *)
+(*  [euler_check], which checks them on the result).                         *)
 (* ========================================================================= *)
 
 From Coq Require Import Arith Lia List Bool ZArith.
@@ -257,3 +259,46 @@ Proof.
   subst m'. pose proof (euler_change_predicted _ e c Ok P) as D. cbv zeta in D.
   lia.
 Qed.
+
+(* ------------------------------------------------------------------------- *)
+(*  6. The checked collapse: the structure check that keeps chi              *)
+(* ------------------------------------------------------------------------- *)
+
+(* The merged class of z stays one cell of the result: its darts that live
+   in the result (filter live') all lie in one orbit of the result's step
+   (orb'), the one of the first of them.  A class with no dart left passes. *)
+Definition class_connectedb (live' : nat -> bool) (orb orb' : nat -> list nat) (z : nat) : bool :=
+  match filter live' (orb z) with
+  | [] => true
+  | x0 :: s => let o := orb' x0 in forallb (fun y => mem y o) (x0 :: s)
+  end.
+
+(* Every merged vertex class (the vmerge_step orbit of a class dart) is one
+   vertex of contract_sheet m c; every merged edge class (the emerge_step
+   orbit of a class dart or a side dart) is one edge of it.  Sheet_cells.v
+   proves that these are vertex_classes_connected and edge_classes_connected
+   (vertex_classes_connectedb_spec, edge_classes_connectedb_spec). *)
+Definition vertex_classes_connectedb (m : cmap) (c : list nat) : bool :=
+  let m' := contract_sheet m c in
+  forallb (class_connectedb (live m') (orbit_of (vmerge_step m c) (n_darts m))
+                            (orbit_of (vertex_step m') (n_darts m'))) c.
+
+Definition edge_classes_connectedb (m : cmap) (c : list nat) : bool :=
+  let m' := contract_sheet m c in
+  let hs := sheet_hexes c in
+  forallb (class_connectedb (live m') (orbit_of (emerge_step m c hs) (n_darts m))
+                            (orbit_of (edge_step m') (n_darts m'))) (c ++ side_darts m c hs).
+
+(* The condition under which Sheet_cells.v proves chi kept: the sheet is
+   generic and no merged vertex or edge class splits. *)
+Definition euler_check (m : cmap) (c : list nat) : bool :=
+  generic_sheet m c && vertex_classes_connectedb m c && edge_classes_connectedb m c.
+
+(* The collapse with the postcondition collapse_sheet checks on chi, as a
+   structure check on the result: refused (8) when euler_check fails, as the
+   code rolls back when chi changes ("the Euler characteristic changed"). *)
+Definition checked_collapse (m0 : cmap) (e : nat) : outcome :=
+  match collapse m0 e with
+  | Collapsed c m' => if euler_check (as_read m0) c then Collapsed c m' else Refused 8
+  | r => r
+  end.

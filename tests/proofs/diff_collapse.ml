@@ -14,8 +14,12 @@
    (proofs/Sheet_euler.v): the cell counts V, E, F after are the ones the
    tally of the sheet predicts (cells_as_predicted: the untouched cells and
    the merged classes that keep a dart outside the sheet), and generic_sheet
-   holds exactly when the Euler characteristic is kept; either failing is a
-   mismatch.  Exit 0 when every case agrees, 1 otherwise.
+   holds exactly when the Euler characteristic is kept, wherever no merged
+   vertex or edge class splits; either failing is a mismatch.
+   checked_collapse (proofs/Sheet_euler.v, its chi theorem in Sheet_cells.v)
+   must refuse exactly where collapse_sheet rolls back for chi; the last
+   case, the slit map, must be one of them.  Exit 0 when every case agrees,
+   1 otherwise.
    Usage: diff_collapse cases.txt [--verbose] *)
 
 module M = Sheet_collapse_model
@@ -161,7 +165,7 @@ let () =
   let t0 = Sys.time () in
   let total = ref 0 and collapsed = ref 0 and refused = ref 0 and checked_done = ref 0 in
   let rolled_unmodelled = ref 0 and euler_changed = ref 0 and euler_rollbacks = ref 0 in
-  let unpredicted = ref 0 and generic = ref 0 and generic_disagree = ref 0 in
+  let unpredicted = ref 0 and generic = ref 0 and generic_disagree = ref 0 and checked_refused = ref 0 and slit_ok = ref false and split_classes = ref 0 in
   let rec loop () =
     let line = input_line ic in
     match words line with
@@ -169,6 +173,7 @@ let () =
     | "cases" :: _ -> loop ()
     | "case" :: k :: desc ->
         incr total;
+        let slit = desc = [ "slit" ] in
         let desc = k ^ " (" ^ String.concat " " desc ^ ")" in
         let before = read_map ic (input_line ic) in
         let e = match words (input_line ic) with [ "edge"; e ] -> int_of_string e | _ -> failwith "edge" in
@@ -196,31 +201,51 @@ let () =
              let pv = v1 + t.M.t_vnodes = v0 + t.M.t_vsurv
              and pe = e1 + t.M.t_par + t.M.t_enodes = e0 + t.M.t_esurv
              and pf = f1 + t.M.t_side + t.M.t_fnodes = f0 + t.M.t_fsurv in
-             if not (pv && pe && pf) then begin
+             (* Sheet_cells.v proves both claims when no merged vertex or
+                edge class splits; the slit map shows they need it. *)
+             let connected = M.vertex_classes_connectedb (model_of before) c
+                             && M.edge_classes_connectedb (model_of before) c in
+             if not connected then incr split_classes;
+             if connected && not (pv && pe && pf) then begin
                incr unpredicted;
                bad (Printf.sprintf "the cells after are not the surviving merged classes of sheet_tally (V %b, E %b, F %b)" pv pe pf)
              end;
              let g = M.generic_sheet (model_of before) c in
              if g then incr generic;
-             if g <> (chi0 = chi1) then begin
+             if connected && g <> (chi0 = chi1) then begin
                incr generic_disagree;
                bad (Printf.sprintf "generic_sheet is %b but the Euler characteristic %s" g
                       (if chi0 = chi1 then "is kept" else "changes"))
+             end;
+             (* Sheet_cells.v: checked_collapse keeps chi; it refuses (8)
+                exactly where collapse_sheet rolls back for chi. *)
+             let checked_refuses = match M.checked_collapse (model_of before) e with
+               | M.Refused 8 -> incr checked_refused; true
+               | M.Collapsed _ -> false
+               | _ -> bad "checked_collapse refuses for a reason other than its check, collapse does not"; true in
+             if slit then begin
+               if checked_refuses && chi0 <> chi1 && c_st = "rolledback" then slit_ok := true
+               else bad "the slit map: the model's collapse must change chi, checked_collapse refuse, collapse_sheet roll back"
              end;
              (match c_st, c_after with
               | "done", Some a ->
                   incr checked_done;
                   if not (isomorphic mine a) then bad "the model's result is not isomorphic to collapse_sheet's";
-                  if chi0 <> chi1 then bad "collapse_sheet kept the Euler characteristic, the model's result changes it"
+                  if chi0 <> chi1 then bad "collapse_sheet kept the Euler characteristic, the model's result changes it";
+                  if checked_refuses then bad "collapse_sheet is done, checked_collapse refuses"
               | "rolledback", _ ->
                   let has s = let n = String.length s in String.length c_why >= n && String.sub c_why 0 n = s in
                   if has "the map is not valid" || has "the hex count" then
                     bad ("collapse_sheet rolled back for a property the model proves: " ^ c_why)
                   else if has "the Euler characteristic changed" then begin
                     incr euler_rollbacks;
-                    if chi0 = chi1 then bad "collapse_sheet saw the Euler characteristic change, the model does not"
+                    if chi0 = chi1 then bad "collapse_sheet saw the Euler characteristic change, the model does not";
+                    if not checked_refuses then bad "collapse_sheet rolled back for chi, checked_collapse collapses"
                   end
-                  else incr rolled_unmodelled
+                  else begin
+                    incr rolled_unmodelled;
+                    if checked_refuses then bad ("checked_collapse refuses, collapse_sheet passed chi and rolled back for: " ^ c_why)
+                  end
               | st, _ -> bad ("collapse_sheet " ^ st ^ " where the bare contraction was done: " ^ c_why))
          | M.Refused k, "refused", _ ->
              incr refused;
@@ -241,4 +266,11 @@ let () =
   Printf.printf
     "diff_collapse: Sheet_euler: generic_sheet holds in %d of the %d collapsed cases, disagrees with the Euler characteristic being kept in %d; cells after not as predicted in %d\n"
     !generic !collapsed !generic_disagree !unpredicted;
+  Printf.printf
+    "diff_collapse: Sheet_cells: a merged vertex or edge class splits in %d of the %d collapsed cases; checked_collapse refuses %d for its structure check (collapse_sheet rolled back for chi in %d)\n"
+    !split_classes !collapsed !checked_refused !euler_rollbacks;
+  if not !slit_ok then begin
+    incr fail_count;
+    print_endline "MISMATCH: the slit case is missing or not collapsed by the model"
+  end;
   exit (if !fail_count = 0 && !total > 0 then 0 else 1)

@@ -9,8 +9,10 @@
 // code does with the sheet of e: collapse_sheet (checked, rolled back on a
 // failed postcondition) and collapse_sheet_unchecked (the bare contractions),
 // with the map after each.  The model reads the map before and e only.
+// A last case is the slit map of proofs/Sheet_cells.v (slit_mesh).
 //
 // Usage: export_collapse N [seed] > cases.txt
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -116,33 +118,80 @@ Hex_mesh generated(std::size_t k, std::mt19937_64& rng, std::string& what) {
   return m;
 }
 
+/// Six unit cubes, as slit_map of proofs/Sheet_cells.v: h0 at (0,0,0) and h1
+/// at (0,1,0) form a sheet along z, h2, h3 sit on their top caps and h4, h5
+/// under their bottom caps; h3 and h5 have their own corners on the plane
+/// y = 1 away from the sheet, so h2-h3 and h4-h5 are not glued (a slit).  The
+/// bare contractions split the merged vertices and edges at the slit and chi
+/// goes from 1 to 2: collapse_sheet must roll back, checked_collapse refuse.
+Hex_mesh slit_mesh() {
+  Hex_mesh m;
+  std::unordered_map<std::string, std::uint32_t> ids;
+  const auto at = [&](int x, int y, int z, bool own) {
+    const std::string key = std::to_string(x) + ' ' + std::to_string(y) + ' ' + std::to_string(z) + (own ? "'" : "");
+    const auto [it, fresh] = ids.emplace(key, static_cast<std::uint32_t>(m.points.size()));
+    if (fresh) m.points.push_back({double(x), double(y), double(z)});
+    return it->second;
+  };
+  // Corners in VTK order; `own` gives h3 and h5 their corners at y = 1
+  // that are not on the sheet's caps.
+  const auto cube = [&](int x, int y, int z, bool own) {
+    const auto v = [&](int dx, int dy, int dz) { return at(x + dx, y + dy, z + dz, own && dy == 0 && (dz == 1) == (z > 0)); };
+    m.hexes.push_back({v(0, 0, 0), v(1, 0, 0), v(1, 1, 0), v(0, 1, 0), v(0, 0, 1), v(1, 0, 1), v(1, 1, 1), v(0, 1, 1)});
+  };
+  cube(0, 0, 0, false);
+  cube(0, 1, 0, false);
+  cube(0, 0, 1, false);
+  cube(0, 1, 1, true);
+  cube(0, 0, -1, false);
+  cube(0, 1, -1, true);
+  return m;
+}
+
+/// Writes case k: the map before, the edge dart e, and what collapse_sheet
+/// and collapse_sheet_unchecked do with the sheet of e.
+void write_case(std::size_t k, const std::string& what, Hex_mesh mesh, Hex_index::Idx e) {
+  Hex_map checked, raw;
+  build_hex_map(mesh, checked);
+  build_hex_map(mesh, raw);
+  std::cout << "case " << k << ' ' << what << '\n';
+  write_map(std::cout, "before", checked);
+  std::cout << "edge " << e << '\n';
+  const Collapse_report r = collapse_sheet(checked, sheet_of(checked, dart_of(checked, e)));
+  const std::string refusal = collapse_refusal(raw, sheet_of(raw, dart_of(raw, e)));
+  std::cout << "checked " << (r.done ? "done" : !refusal.empty() ? "refused" : "rolledback") << ' '
+            << one_line(r.reason) << '\n';
+  if (r.done) write_map(std::cout, "after", checked);
+  const std::string why = collapse_sheet_unchecked(raw, sheet_of(raw, dart_of(raw, e)));
+  std::cout << "raw " << (why.empty() ? "done" : why == refusal ? "refused" : "failed") << ' ' << one_line(why) << '\n';
+  if (why.empty()) write_map(std::cout, "after", raw);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::size_t cases = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 600;
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 23;
   std::ios::sync_with_stdio(false);
-  std::cout << "cases " << cases << '\n';
+  std::cout << "cases " << cases + 1 << '\n';
   for (std::size_t k = 0; k < cases; ++k) {
     std::mt19937_64 rng(seed * 1000003 + k);
     std::string what;
     Hex_mesh mesh = generated(k, rng, what);
-    Hex_map checked, raw;
-    build_hex_map(mesh, checked);
-    build_hex_map(mesh, raw);
-    const std::size_t n = 24 * checked.number_of_hexes();
-    const auto e = static_cast<Hex_index::Idx>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
-    std::cout << "case " << k << ' ' << what << '\n';
-    write_map(std::cout, "before", checked);
-    std::cout << "edge " << e << '\n';
-    const Collapse_report r = collapse_sheet(checked, sheet_of(checked, dart_of(checked, e)));
-    const std::string refusal = collapse_refusal(raw, sheet_of(raw, dart_of(raw, e)));
-    std::cout << "checked " << (r.done ? "done" : !refusal.empty() ? "refused" : "rolledback") << ' '
-              << one_line(r.reason) << '\n';
-    if (r.done) write_map(std::cout, "after", checked);
-    const std::string why = collapse_sheet_unchecked(raw, sheet_of(raw, dart_of(raw, e)));
-    std::cout << "raw " << (why.empty() ? "done" : why == refusal ? "refused" : "failed") << ' ' << one_line(why) << '\n';
-    if (why.empty()) write_map(std::cout, "after", raw);
+    const std::size_t n = 24 * mesh.hexes.size();
+    write_case(k, what, mesh, static_cast<Hex_index::Idx>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng)));
+  }
+  // The slit: the edge is a dart of h0 whose sheet is {h0, h1}.
+  Hex_mesh slit = slit_mesh();
+  Hex_map probe;
+  build_hex_map(slit, probe);
+  for (Hex_index::Idx e = 0; e < 24; ++e) {
+    std::vector<std::uint32_t> hexes = sheet_of(probe, dart_of(probe, e)).hexes;
+    std::sort(hexes.begin(), hexes.end());
+    if (hexes == std::vector<std::uint32_t>{0, 1}) {
+      write_case(cases, "slit", slit, e);
+      break;
+    }
   }
   std::cout << "end\n";
   return 0;
