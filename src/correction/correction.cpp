@@ -8,7 +8,6 @@
 #include <optional>
 #include <random>
 #include <tuple>
-#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -16,6 +15,7 @@
 
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/graph/yen_ksp.h"
+#include "hexcmap/reparam/reparameterize.h"
 
 namespace hexcmap {
 namespace {
@@ -599,15 +599,6 @@ class Correction {
           }
         }
     }
-    // A block may grow by the part of one block of the sheet only: grown
-    // across two of its faces it is no longer a cube.
-    std::map<std::uint32_t, std::set<std::uint32_t>> donors;
-    for (std::size_t h = 0; h < label.size(); ++h)
-      if (label[h] >= 0) donors[hex_block_[h]].insert(old_block[h]);
-    for (const auto& [to, from] : donors)
-      if (from.size() > 1)
-        return "block " + std::to_string(to) + " would grow by parts of " + std::to_string(from.size()) +
-               " blocks of the sheet (the sheet wraps around it)";
     // F'_m: quads between the two sides, one of them in the middle part.
     std::vector<int> side_of_block(blocks_.size(), -1);
     for (const Middle_block& m : middle_) {
@@ -633,7 +624,10 @@ class Correction {
 
   /// No T-junction of blocks: where three or more block faces meet at a
   /// mesh edge (or the edge is irregular), every quad around it is a face;
-  /// and each B-edge of B' is all of one edge type.
+  /// each B-edge of B' is all of one edge type; and every block of B' is a
+  /// topological cube (block_structure_problem: a block that grows by parts
+  /// of several blocks of the sheet, where the sheet wraps around it, must
+  /// still have six B-faces glued as a cube's).
   std::string check_partition(const std::vector<std::uint32_t>& block_of_hex) const {
     std::unordered_map<std::uint64_t, std::array<int, 2>> faces_at_edge;  // face quads, interior non-face quads
     for (const auto& [k, q] : adjacency_.quads) {
@@ -658,6 +652,8 @@ class Correction {
     for (const auto& [v, edges] : b_edges_at)
       if (edges.size() == 2 && type(edges[0]) != type(edges[1]))
         return "a B-edge of B' would be part singular, part regular (at vertex " + std::to_string(v) + ")";
+    if (std::string p = block_structure_problem(mesh_, Block_partition{block_of_hex, {}}); !p.empty())
+      return "B' is no block structure: " + p;
     return {};
   }
 

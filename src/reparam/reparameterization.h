@@ -116,6 +116,9 @@ class Reparameterization {
 
   /// Runs steps 1-5 (reparameterize.h) and fills the report.
   Reparam_result run();
+  /// Runs step 1 only (the blocks' frames, B-edges and B-faces): throws
+  /// Block_structure_error where run() would.
+  void check_structure();
 
  private:
   [[noreturn]] void fail(std::size_t block, const std::string& what) const {

@@ -20,12 +20,16 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 }  // namespace
 
-Reparam_result Reparameterization::run() {
-  const auto t0 = Clock::now();
+void Reparameterization::check_structure() {
   analyze_mesh();
   for (std::size_t b = 0; b < blocks_.size(); ++b) frame_block(b);
   find_edges();
   find_faces();
+}
+
+Reparam_result Reparameterization::run() {
+  const auto t0 = Clock::now();
+  check_structure();
   for (B_face& f : faces_) parameterize_face(f);
   block_params_.resize(blocks_.size());
   for (std::size_t b = 0; b < blocks_.size(); ++b) parameterize_block(b);
@@ -114,6 +118,16 @@ Reparam_result reparameterize(const Hex_mesh& mesh, const Block_partition& block
                               Reparam_report& report) {
   report = {};
   return reparam_detail::Reparameterization(mesh, blocks, nullptr, options, report).run();
+}
+
+std::string block_structure_problem(const Hex_mesh& mesh, const Block_partition& blocks) {
+  Reparam_report report;
+  try {
+    reparam_detail::Reparameterization(mesh, blocks, nullptr, {}, report).check_structure();
+  } catch (const Block_structure_error& e) {
+    return e.what();
+  }
+  return {};
 }
 
 Reparam_result reparameterize(const Hex_mesh& mesh, const std::vector<Block_lattice>& blocks,

@@ -17,7 +17,7 @@ namespace {
 
 struct Case {
   const char* file;
-  std::size_t components_at_most;  ///< 0: no removal (the output is the input)
+  std::size_t components_at_most;
   double sj_min_at_least;          ///< the quality bar met (README, Limits: Sculpture-A's)
 };
 
@@ -44,11 +44,6 @@ TEST_P(Li2012Correction, ReachesTheTableWithAValidGeometry) {
   if (!align_case(true, input, out, r)) GTEST_SKIP() << "HEXCMAP_DATASETS is not set";
   EXPECT_TRUE(r.singularity_preserved);
   EXPECT_TRUE(r.components_confirmed);
-  if (GetParam().components_at_most == 0) {  // nothing corrected: the input, unrefined
-    EXPECT_EQ(r.components_after, r.components_before);
-    EXPECT_EQ(out.hexes, input.hexes);
-    return;
-  }
   EXPECT_LE(r.components_after, GetParam().components_at_most);
   EXPECT_EQ(r.sj_after.inverted, 0u);
   EXPECT_GE(r.sj_after.min, GetParam().sj_min_at_least);
@@ -71,7 +66,7 @@ TEST_P(Li2012Correction, AsSampledTheSingularCurvesStayOnTheInputs) {
 
 INSTANTIATE_TEST_SUITE_P(Meshes, Li2012Correction,
                          ::testing::Values(Case{"fandisk/fandisk.mesh", 30, 0.25}, Case{"bone/bone.mesh", 48, 0.25},
-                                           Case{"rod/rod.mesh", 0, 0}, Case{"hanger/hanger.mesh", 41, 0.25},
+                                           Case{"rod/rod.mesh", 33, 0.25}, Case{"hanger/hanger.mesh", 41, 0.25},
                                            Case{"joint/joint.mesh", 63, 0.25},
                                            Case{"sculpture/sculpture-A.mesh", 18, 0.05}));
 

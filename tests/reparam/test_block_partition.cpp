@@ -80,14 +80,18 @@ std::vector<std::uint32_t> shared_vertices(const Block_lattice& a, const Block_l
   return shared;
 }
 
+/// What reparameterize throws on `p` ("" if nothing), checked to be what
+/// block_structure_problem (step 1 alone) says.
 std::string structure_error(const Hex_mesh& m, const Block_partition& p) {
   Reparam_report r;
+  std::string thrown;
   try {
     reparameterize(m, p, {}, r);
   } catch (const Block_structure_error& e) {
-    return e.what();
+    thrown = e.what();
   }
-  return "";
+  EXPECT_EQ(block_structure_problem(m, p), thrown);
+  return thrown;
 }
 
 TEST(BlockPartition, AGridCutByAStaircaseIsSampledOnTheStaircase) {
@@ -97,6 +101,7 @@ TEST(BlockPartition, AGridCutByAStaircaseIsSampledOnTheStaircase) {
   const Hex_mesh m = generate::grid(6, 6, 3);
   constexpr std::array<int, 6> h = {5, 4, 3, 2, 1, 1};
   const Block_partition p = partition_of_grid(m, [&](const std::array<int, 3>& c) { return c[1] < h[c[0]] ? 0u : 1u; });
+  EXPECT_EQ(block_structure_problem(m, p), "");
   Reparam_options o;
   o.target_hexes = 108;
   Reparam_report r;

@@ -143,6 +143,13 @@ struct Reparam_result {
 Reparam_result reparameterize(const Hex_mesh& mesh, const Block_partition& blocks, const Reparam_options& options,
                               Reparam_report& report);
 
+/// Step 1 of reparameterize alone: "" when `blocks` is a block structure on
+/// `mesh` (every block a topological cube under block_structure.h's rules,
+/// its B-edges and B-faces held alike by the blocks that share them), else
+/// the what() that reparameterize would throw.
+/// \pre as reparameterize's
+std::string block_structure_problem(const Hex_mesh& mesh, const Block_partition& blocks);
+
 /// reparameterize(mesh, block_partition_of(mesh, blocks), options, report),
 /// each block's cube frame the lattice's (the same points, numbered in the
 /// lattices' frames).
