@@ -218,7 +218,7 @@ TEST(CorrectionRemoval, StopsAtTheLimitAndKeepsTheInputWithoutCandidates) {
 
 // On pillowed grids (one to three random boxes): every candidate is either
 // refused with a reason, nothing returned, or corrected into a B' that is a
-// block structure; the removal loop (with its refinements) keeps the
+// block structure with no block twisted (Condition 2); the removal loop (with its refinements) keeps the
 // singularity signature and the singular curves where they were.
 RC_GTEST_PROP(Correction, GivesAValidBPrimeOrARefusalOnPillowedGrids, ()) {
   // Sizes and boxes uniform from one drawn seed (a quarter of these meshes
@@ -237,8 +237,13 @@ RC_GTEST_PROP(Correction, GivesAValidBPrimeOrARefusalOnPillowedGrids, ()) {
   for (const Sheet_row& row : analyze_sheets(m).sheets) {
     if (!row.candidate) continue;
     const Correction_result r = correct_candidate(m, b.block_lattices, row.edge);
-    if (r.report.problem.empty()) RC_ASSERT(block_structure_problem(m, Block_partition{r.block_of_hex, {}}) == "");
-    else RC_ASSERT(r.block_of_hex.empty());
+    if (!r.report.problem.empty()) {
+      RC_ASSERT(r.block_of_hex.empty());
+      continue;
+    }
+    RC_ASSERT(block_structure_problem(m, Block_partition{r.block_of_hex, {}}) == "");
+    for (const Component_patch& p : r.report.patches)  // Condition 2: no twisted block
+      RC_ASSERT(!(p.right[0] == p.right[2] && p.right[1] == p.right[3] && p.right[0] != p.right[1]));
   }
   Hex_mesh out = m;
   const Correction_removal_report r = remove_by_correction(out);
