@@ -25,7 +25,6 @@ namespace hexcmap {
 
 
 using collapse_detail::place_merged_surface;
-using collapse_detail::place_stretched;
 
 Hex_mesh export_hex_mesh(const Hex_map& map) {
   Hex_mesh mesh;
@@ -256,8 +255,7 @@ std::string collapse_sheet_unchecked(Hex_map& map, const Sheet& sheet) {
   return contract_sheet(map, sheet);
 }
 
-Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet,
-                                            Merge_placement placement) {
+Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet) {
   const std::size_t vertices = h.number_of_vertices();
   const std::vector<Dart> chain = edge_chain(bc, h, bsheet.sheet.edges.front());
   Snapshot snap = take_snapshot(h);  // also flags the boundary and singular vertices
@@ -284,7 +282,6 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
   // The T hex sheets, each collapsed with its tie rule; `untouched` when
   // the first was refused before any change.
   bool untouched = false;
-  bool stretched = false;  // placed by place_stretched
   // `ramp`: the merged surface is first placed as a height field (ramps
   // between curves held on opposite sides), once the first hex sheet may
   // be collapsed; the tie rules then only choose which vertex survives at
@@ -297,10 +294,7 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
       // The chain's other edges lie in other hex sheets: their darts survive.
       const Sheet sheet = sheet_of(h, darts[i]);
       why = collapse_refusal(h, sheet);
-      if (why.empty() && i == 0 && ramp) {
-        stretched = placement == Merge_placement::stretched && place_stretched(h, bc, darts, forward);
-        if (!stretched) place_merged_surface(h, darts, forward);
-      }
+      if (why.empty() && i == 0 && ramp) place_merged_surface(h, darts, forward);
       if (why.empty()) why = contract_sheet(h, sheet, ties[i]);
       if (!why.empty()) {
         why = "hex sheet " + std::to_string(i + 1) + " of " + std::to_string(darts.size()) + ": " + why;
@@ -324,8 +318,8 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
   // rule does not (a pillow's slanted columns): then the removal is done
   // again with midpoints, from the map as it was, and the result with fewer
   // inverted hexes kept (the height field on a tie).
-  bool on_height_field = reason.empty() && !stretched, rebuilt = false;
-  if (reason.empty() && width > 1 && !stretched) {
+  bool on_height_field = reason.empty(), rebuilt = false;
+  if (reason.empty() && width > 1) {
     Hex_mesh middle_arrays = export_hex_mesh(h);
     const std::size_t inverted_middle = summarize_quality(middle_arrays).inverted;
     if (inverted_middle > 0) {
@@ -362,7 +356,6 @@ Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, 
   Collapse_report r = finish(h, snap, std::move(reason), vertices);
   r.rebuilt = r.rebuilt || rebuilt;
   r.height_field = on_height_field;
-  r.stretched = r.done && stretched;
   return r;
 }
 

@@ -230,43 +230,5 @@ TEST(Collapse, MiddleLayerFallsBackToMidpointsWhereItInvertsHexes) {
 }
 
 
-TEST(Collapse, StretchedPlacementSpreadsTheRemovedLayersOverTheBlocksBeside) {
-  // The pair offset by 4 layers, 10 high: the slab between the boxes'
-  // bottoms (width 4).  The height field gives the removed layers' room to
-  // the hexes next to the merged surface; the stretched placement spreads
-  // it over the blocks beside the slab.  Both stay inside the box; the
-  // lines across the slab keep their ends and length, so spreading shows
-  // as a lower sum of squared edge lengths.
-  double squares[2] = {0, 0};
-  for (const Merge_placement placement : {Merge_placement::height_field, Merge_placement::stretched}) {
-    test::Complex c(generate::offset_pillow_pair(2, 10, 4));
-    const Hex_mesh before = export_hex_mesh(c.h);
-    std::array<double, 3> lo = before.points[0], hi = before.points[0];
-    for (const auto& p : before.points)
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    const auto sheets = base_complex_sheets(c.bc, c.h, c.s);
-    const auto slab = std::find_if(sheets.begin(), sheets.end(), [](const auto& b) { return b.candidate && b.width == 4; });
-    ASSERT_NE(slab, sheets.end());
-    const Collapse_report r = collapse_base_complex_sheet(c.h, c.bc, *slab, placement);
-    ASSERT_TRUE(r.done) << r.reason;
-    const bool stretched = placement == Merge_placement::stretched;
-    EXPECT_EQ(r.stretched, stretched);
-    EXPECT_VALID_HEX_MAP(c.h);
-    const Hex_mesh after = export_hex_mesh(c.h);
-    for (const auto& p : after.points)
-      for (int k = 0; k < 3; ++k) {
-        EXPECT_GE(p[k], lo[k] - 1e-12);
-        EXPECT_LE(p[k], hi[k] + 1e-12);
-      }
-    for (const auto& hv : after.hexes)
-      for (const auto& e : hex_edges) {
-        double d = 0;
-        for (int k = 0; k < 3; ++k) d += std::pow(after.points[hv[e[0]]][k] - after.points[hv[e[1]]][k], 2);
-        squares[stretched] += d;
-      }
-  }
-  EXPECT_LT(squares[1], 0.95 * squares[0]) << squares[0] << " " << squares[1];
-}
-
 }  // namespace
 }  // namespace hexcmap

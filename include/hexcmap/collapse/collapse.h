@@ -41,9 +41,6 @@ struct Collapse_report {
   /// middle layer away from held curves; else at midpoints, which left
   /// fewer hexes inverted).
   bool height_field = false;
-  /// collapse_base_complex_sheet with Merge_placement::stretched, done: the
-  /// stretched placement was used (else the height field was).
-  bool stretched = false;
   ///@{ Hexes of the map before and after.
   std::size_t hexes_before = 0, hexes_after = 0;
   ///@}
@@ -101,29 +98,7 @@ std::string collapse_sheet_unchecked(Hex_map& map, const Sheet& sheet);
 /// meeting at midpoints (one hex sheet after the other), and that result
 /// is kept if it has fewer inverted hexes (`height_field` says which; the
 /// map was then rebuilt).
-///
-/// Merge_placement::stretched places the merged surface by the same height
-/// field, with holds, but its free columns go to T a_l / (a_l + a_r)
-/// rather than T/2, where a_l and a_r are the thicknesses (edges) of the
-/// blocks beside the column on the two sides; and the blocks beside the
-/// sheet are re-sampled to fill the removed layers, as the paper's §5.1
-/// gives a merged component the region of the components it is made of:
-/// on each line of edges from L_0 through the block beside it to its far
-/// face (a_l edges), vertex k (0 at L_0) moves to parameter
-/// (a_l - k) / a_l (a_l + h) from the far face, along the polyline from the
-/// far face through L_0 to L_T (likewise on the L_T side); far faces and
-/// origins stay, and a vertex that two lines move (beside blocks of
-/// different thickness, e.g. next to a pillow) goes to the mean of their
-/// points.  The hexes beside the merged surface are sheared where it
-/// ramps, and may be inverted before the geometry step: no midpoint retry
-/// is made.  Where the lines cannot be followed the height field is used
-/// (`Collapse_report::stretched` says which).
 /// \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
-enum class Merge_placement { height_field, stretched };
-/// Removes `bsheet` from `h`, all or nothing, placing the merged surface by
-/// `placement`.  \see Merge_placement for the placements, the checks and the
-/// rollback.  \pre bsheet from base_complex_sheets(bc, h, ...) on the current h
-Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet,
-                                            Merge_placement placement = Merge_placement::height_field);
+Collapse_report collapse_base_complex_sheet(Hex_map& h, const Base_complex& bc, const Base_complex_sheet& bsheet);
 
 }  // namespace hexcmap
