@@ -16,12 +16,10 @@ namespace {
 
 /// The columns of a base-complex sheet of width T: the chains of T
 /// parallel edges through its layers L_0 .. L_T, by vertex id, from L_0;
-/// the hexes of each of its T hex sheets (layer i between L_i and
-/// L_{i+1}); and which columns are neighbours (a hex edge of layer 0
-/// joins their L_0 vertices).
+/// and which columns are neighbours (a hex edge of the first hex sheet,
+/// between L_0 and L_1, joins their L_0 vertices).
 struct Sheet_columns {
   std::vector<std::vector<std::uint32_t>> columns;
-  std::vector<std::vector<std::uint32_t>> layer_hexes;
   std::unordered_map<std::uint32_t, std::size_t> column_of;  ///< L_0 vertex -> column
   std::vector<std::vector<std::size_t>> neighbours;
 };
@@ -31,8 +29,7 @@ bool sheet_columns(Hex_map& h, const std::vector<Dart>& chain, const std::vector
   Lcc& m = h.lcc;
   const std::size_t width = chain.size();
   std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> next(width);
-  std::vector<std::uint32_t> starts;
-  sc.layer_hexes.assign(width, {});
+  std::vector<std::uint32_t> starts, first_hexes;
   for (std::size_t i = 0; i < width; ++i) {
     const Sheet sheet = sheet_of(h, chain[i]);
     for (const Dart e : sheet.edges) {
@@ -41,7 +38,7 @@ bool sheet_columns(Hex_map& h, const std::vector<Dart>& chain, const std::vector
       next[i][a] = b;
       if (i == 0) starts.push_back(a);
     }
-    sc.layer_hexes[i] = sheet.hexes;
+    if (i == 0) first_hexes = sheet.hexes;
   }
   for (const std::uint32_t a : starts) {
     std::vector<std::uint32_t> column{a};
@@ -54,7 +51,7 @@ bool sheet_columns(Hex_map& h, const std::vector<Dart>& chain, const std::vector
     sc.columns.push_back(std::move(column));
   }
   sc.neighbours.assign(sc.columns.size(), {});
-  for (const std::uint32_t hex : sc.layer_hexes[0]) {
+  for (const std::uint32_t hex : first_hexes) {
     const auto corners = hex_corners(m, h.hex_darts[hex]);
     for (const auto& e : hex_edges) {
       const auto a = sc.column_of.find(corners[e[0]]), b = sc.column_of.find(corners[e[1]]);
@@ -70,18 +67,23 @@ bool sheet_columns(Hex_map& h, const std::vector<Dart>& chain, const std::vector
   return true;
 }
 
-/// The heights h in [0, T] of the merged surface over the columns: a
-/// column whose highest placement_rank is held by some of its vertices only
-/// is fixed at that vertex (the one nearest the middle), the others take
-/// the heights that minimise sum over neighbouring columns of
-/// (h_a - h_b)^2 + lambda sum (h_c - goal_c)^2, so that the surface ramps
-/// between curves held on opposite sides instead of stepping, and goes to
-/// the goal heights away from them (about 1 / sqrt(lambda) columns).
-std::vector<double> merged_heights(Hex_map& h, const Sheet_columns& sc, const std::vector<double>& goal, double lambda) {
+/// lambda of the merged heights: how fast the surface returns to the
+/// middle layer away from the held curves (about 1 / sqrt(lambda) columns).
+constexpr double merged_surface_stiffness = 0.05;
+
+/// The heights h in [0, T] of the merged surface over the columns of a
+/// sheet of width T: a column whose highest placement_rank is held by some
+/// of its vertices only is fixed at that vertex (the one nearest the
+/// middle), the others take the heights that minimise sum over
+/// neighbouring columns of (h_a - h_b)^2 + lambda sum (h_c - T/2)^2, so
+/// that the surface ramps between curves held on opposite sides instead of
+/// stepping, and is the middle layer L_{T/2} away from them.
+std::vector<double> merged_heights(Hex_map& h, const Sheet_columns& sc, std::size_t width) {
   Lcc& m = h.lcc;
+  const double lambda = merged_surface_stiffness;
   const std::size_t n = sc.columns.size();
-  const double middle = static_cast<double>(sc.layer_hexes.size()) / 2;
-  std::vector<double> height = goal;
+  const double middle = static_cast<double>(width) / 2;
+  std::vector<double> height(n, middle);
   std::vector<char> fixed(n, 0);
   for (std::size_t c = 0; c < n; ++c) {
     std::vector<int> rank;
@@ -98,7 +100,7 @@ std::vector<double> merged_heights(Hex_map& h, const Sheet_columns& sc, const st
     double change = 0;
     for (std::size_t c = 0; c < n; ++c) {
       if (fixed[c]) continue;
-      double sum = lambda * goal[c];
+      double sum = lambda * middle;
       for (const std::size_t k : sc.neighbours[c]) sum += height[k];
       const double hc = sum / (static_cast<double>(sc.neighbours[c].size()) + lambda);
       change = std::max(change, std::abs(hc - height[c]));
@@ -106,8 +108,7 @@ std::vector<double> merged_heights(Hex_map& h, const Sheet_columns& sc, const st
     }
     if (change < 1e-4) break;
   }
-  const double width = static_cast<double>(sc.layer_hexes.size());
-  for (double& x : height) x = std::clamp(x, 0.0, width);
+  for (double& x : height) x = std::clamp(x, 0.0, static_cast<double>(width));
   return height;
 }
 
@@ -123,10 +124,6 @@ Map_point point_along(const Hex_map& h, const std::vector<std::uint32_t>& line, 
   return Map_point(pa.x() + u * (pb.x() - pa.x()), pa.y() + u * (pb.y() - pa.y()), pa.z() + u * (pb.z() - pa.z()));
 }
 
-/// lambda of the merged heights: how fast the surface returns to its goal
-/// away from the held curves (about 1 / sqrt(lambda) columns).
-constexpr double merged_surface_stiffness = 0.05;
-
 }  // namespace
 
 bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std::vector<char>& forward) {
@@ -134,8 +131,7 @@ bool place_merged_surface(Hex_map& h, const std::vector<Dart>& chain, const std:
   Sheet_columns sc;
   if (!sheet_columns(h, chain, forward, sc)) return false;
   const std::size_t width = chain.size();
-  const std::vector<double> height =
-      merged_heights(h, sc, std::vector<double>(sc.columns.size(), static_cast<double>(width) / 2), merged_surface_stiffness);
+  const std::vector<double> height = merged_heights(h, sc, width);
   for (std::size_t c = 0; c < sc.columns.size(); ++c) {
     const std::vector<std::uint32_t>& column = sc.columns[c];
     const double hc = height[c];
