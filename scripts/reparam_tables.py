@@ -69,12 +69,17 @@ def main():
         domains_table(args)
 
 
+def remesh_run(args, name):
+    """`hexcmap remesh MESH --json` on the mesh `name`, cached as remesh-NAME."""
+    return run(args, args.cache, "remesh-" + name.replace(" ", "_").replace("/", "-"),
+               ["remesh", mesh_file(args.datasets, name)])
+
+
 def remesh_table(args):
     print("| mesh | hexes | sheet groups | SJ min input / sampled / final | SJ mean input / final | inverted | Hausdorff | structure | folds | seconds (param + sampling) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in REMESH:
-        j = run(args, args.cache, "remesh-" + name.replace(" ", "_").replace("/", "-"),
-                ["remesh", mesh_file(args.datasets, name)])
+        j = remesh_run(args, name)
         r = j["reparameterization"]
         print(f"| {os.path.basename(name).removesuffix('.mesh')} | {j['hexes_before']} → {j['hexes_after']} | {r['sheet_groups']} | "
               f"{j['sj_before']['min']:.3f} / {j['sj_sampled']['min']:.3f} / {j['sj_after']['min']:.3f} | "
@@ -142,12 +147,11 @@ def domains_table(args):
     """The structure optimization (§5.3) of each remesh and correction align run."""
     print("| mesh | run | edge + face domains | passes | taken / refused (folded, outside, no better) | SJ min before → after | SJ mean before → after | seconds |")
     print("|---|---|---|---|---|---|---|---|")
-    runs = [(name, "remesh", "remesh-" + name.replace(" ", "_").replace("/", "-"), ["remesh", mesh_file(args.datasets, name)])
-            for name in REMESH]
-    runs += [(name, "align", "align-correction-" + name.replace(" ", "_"),
-              ["align", mesh_file(args.datasets, name), "--removal", "correction"]) for name in CORRECTION]
-    for name, kind, key, command in runs:
-        j = run(args, args.cache, key, command)
+    runs = [(name, "remesh", lambda name=name: remesh_run(args, name)) for name in REMESH]
+    runs += [(name, "align", lambda name=name: align_run(args, name, "correction", ["--removal", "correction"]))
+             for name in CORRECTION]
+    for name, kind, json_of in runs:
+        j = json_of()
         d = j.get("structure_optimization")
         if d is None or j.get("candidates_removed", 1) == 0:  # no removal: nothing was re-meshed
             continue
