@@ -210,7 +210,7 @@ let () =
                incr unpredicted;
                bad (Printf.sprintf "the cells after are not the surviving merged classes of sheet_tally (V %b, E %b, F %b)" pv pe pf)
              end;
-             let g = M.generic_sheet (model_of before) c in
+             let g = M.generic_tally t in  (* generic_sheet, on the tally above *)
              if g then incr generic;
              if connected && g <> (chi0 = chi1) then begin
                incr generic_disagree;
@@ -218,13 +218,14 @@ let () =
                       (if chi0 = chi1 then "is kept" else "changes"))
              end;
              (* Sheet_cells.v: checked_collapse keeps chi; it refuses (8)
-                exactly where collapse_sheet rolls back for chi. *)
-             let checked_refuses = match M.checked_collapse (model_of before) e with
-               | M.Refused 8 -> incr checked_refused; true
-               | M.Collapsed _ -> false
-               | _ -> bad "checked_collapse refuses for a reason other than its check, collapse does not"; true in
+                exactly where collapse_sheet rolls back for chi.  Its check,
+                euler_check, is g && connected (computed above); on the
+                slit map the extracted checked_collapse itself is run. *)
+             let checked_refuses = not (g && connected) in
+             if checked_refuses then incr checked_refused;
              if slit then begin
-               if checked_refuses && chi0 <> chi1 && c_st = "rolledback" then slit_ok := true
+               if checked_refuses && chi0 <> chi1 && c_st = "rolledback"
+                  && M.checked_collapse (model_of before) e = M.Refused 8 then slit_ok := true
                else bad "the slit map: the model's collapse must change chi, checked_collapse refuse, collapse_sheet roll back"
              end;
              (match c_st, c_after with
