@@ -28,8 +28,9 @@ namespace {
 /// A corrected candidate's B' as the tests require it: the middle blocks
 /// gone, a block structure, and re-parameterized a mesh whose base-complex
 /// is B' with fewer components, the signature kept and the singular curves
-/// where they were.
-void expect_b_prime_reparameterizes(const Hex_mesh& m, const Base_complex_info& b, const Correction_result& r) {
+/// where they were (closer than `drift_bound`).
+void expect_b_prime_reparameterizes(const Hex_mesh& m, const Base_complex_info& b, const Correction_result& r,
+                                    double drift_bound) {
   ASSERT_EQ(r.report.problem, "");
   EXPECT_EQ(r.report.blocks_after, r.report.blocks_before - r.report.middle_blocks);
   EXPECT_GT(r.report.surface_quads, 0u);
@@ -44,7 +45,7 @@ void expect_b_prime_reparameterizes(const Hex_mesh& m, const Base_complex_info& 
   EXPECT_EQ(a.blocks, r.report.blocks_after);
   EXPECT_LT(a.components, b.components);
   EXPECT_EQ(a.singularity_signature, b.singularity_signature);
-  EXPECT_LE(singular_curve_drift(m, out), 1e-9 * Boundary_surface(m).diagonal());
+  EXPECT_LT(singular_curve_drift(m, out), drift_bound);
 }
 
 TEST(Correction, CorrectsTheOffsetRotationsByDiagonalPatches) {
@@ -58,7 +59,7 @@ TEST(Correction, CorrectsTheOffsetRotationsByDiagonalPatches) {
     EXPECT_EQ(r.report.diagonal, 1u);  // the patch between the two rotations' singular curves
     EXPECT_EQ(r.report.trigonal, 0u);
     EXPECT_GE(r.report.diagonal_edges, 1u);
-    expect_b_prime_reparameterizes(m, b, r);
+    expect_b_prime_reparameterizes(m, b, r, 1e-9 * 12);
   }
 }
 
@@ -84,10 +85,13 @@ TEST(Correction, CorrectsAPillowedGridByATrigonalPatch) {
     ++trigonal;
     std::size_t three_one = 0;  // the trigonal patches' corners: three at one end
     for (const Component_patch& p : r.report.patches)
-      if (p.type == Patch_type::trigonal)
+      if (p.type == Patch_type::trigonal) {
         three_one += std::count(p.right.begin(), p.right.end(), true) % 2 == 1;
+        EXPECT_GT(p.left_hexes, 0u);  // the patch cuts its block: hexes go to both sides
+        EXPECT_GT(p.right_hexes, 0u);
+      }
     EXPECT_EQ(three_one, r.report.trigonal);
-    expect_b_prime_reparameterizes(m, b, r);
+    expect_b_prime_reparameterizes(m, b, r, 1e-9 * Boundary_surface(m).diagonal());
   }
   EXPECT_GE(trigonal, 1u);
 }
