@@ -52,8 +52,10 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
     return;
   }
   // The geometry: the mesh after the last removal remeshed against the
-  // input; where that leaves hexes inverted or misses the Hausdorff target,
-  // the mesh after one removal fewer, and so on (the input itself last).
+  // input, with its roles carried from the input's features (angle
+  // detection misreads its staircase boundary); where that leaves hexes
+  // inverted or misses the Hausdorff target, the mesh after one removal
+  // fewer, and so on (the input itself last).
   const auto t1 = std::chrono::steady_clock::now();
   Remesh_options ro;
   ro.target_hexes = o.target_hexes ? o.target_hexes : arrays.hexes.size();
@@ -65,6 +67,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
   for (; removals >= 1; --removals) {
     if (o.stage) o.stage("geometry after " + std::to_string(removals) + " removals (remesh against the input)");
     Hex_mesh sampled = std::move(c.meshes[removals - 1]), remeshed;
+    ro.features = &c.features[removals - 1];
     const Remesh_report rr = remesh(sampled, remeshed, ro);
     std::string why = rr.problem;
     if (why.empty() && rr.sj_after.inverted > 0) why = std::to_string(rr.sj_after.inverted) + " hexes left inverted";
@@ -86,6 +89,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
     r.stopped += "; backed off from " + std::to_string(c.steps.size()) + " to " + std::to_string(removals) +
                  " removals (after " + std::to_string(c.steps.size()) + ": " + backed_off + ")";
   c.meshes.clear();
+  c.features.clear();
   r.seconds_geometry = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
 }
 

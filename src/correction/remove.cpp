@@ -20,15 +20,18 @@
 namespace hexcmap {
 namespace {
 
-/// The re-parameterized mesh of `blocks` on `mesh`, or the reason it fails.
+/// The re-parameterized mesh of `blocks` on `mesh` and its features
+/// (derived from `features`, those of `mesh`), or the reason it fails.
 template <class Blocks>
-std::string resample(const Hex_mesh& mesh, const Blocks& blocks, std::size_t target, int min_edges, Hex_mesh& out) {
+std::string resample(const Hex_mesh& mesh, const Boundary_features& features, const Blocks& blocks,
+                     std::size_t target, int min_edges, Reparam_result& out) {
   Reparam_options o;
   o.target_hexes = target;
   o.min_group_edges = min_edges;
+  o.features = &features;
   Reparam_report r;
   try {
-    out = reparameterize(mesh, blocks, o, r).mesh;
+    out = reparameterize(mesh, blocks, o, r);
   } catch (const Block_structure_error& e) {
     return e.what();
   }
@@ -65,8 +68,10 @@ constexpr int untangle_rings = 3;
 /// inner vertices move, boundary vertices slide on the input's surface (its
 /// feature curves' vertices along them, corners and singular-curve
 /// vertices stay), as the remesh geometry untangles; kept only when it
-/// leaves fewer hexes inverted.
-void untangle_inverted(Hex_mesh& mesh, const Reference& reference) {
+/// leaves fewer hexes inverted.  The roles are `features`' (the mesh's,
+/// carried from the input), not detected on the staircase boundary, whose
+/// kinks would read as corners and hold hexes folded.
+void untangle_inverted(Hex_mesh& mesh, const Boundary_features& features, const Reference& reference) {
   const std::vector<double> sj = scaled_jacobians(mesh);
   std::vector<char> free(mesh.points.size(), 0);
   std::size_t inverted = 0;
@@ -77,7 +82,7 @@ void untangle_inverted(Hex_mesh& mesh, const Reference& reference) {
     }
   if (inverted == 0) return;
   grow_by_hex_rings(mesh, free, untangle_rings);
-  std::vector<Vertex_role> role = detect_features(mesh).role;
+  std::vector<Vertex_role> role = features.role;
   for (const auto& e : irregular_edges(mesh)) role[e[0]] = role[e[1]] = Vertex_role::corner;
   std::vector<char> fixed(mesh.points.size(), 0);
   for (std::size_t v = 0; v < fixed.size(); ++v) fixed[v] = !free[v] || role[v] == Vertex_role::corner;
@@ -108,12 +113,13 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
   const Hex_mesh input = mesh;  // whose singular curves every mesh of the loop is put back on
   const Reference reference(input);
+  Boundary_features features = detect_features(input);  // the mesh's, carried through the loop
   Base_complex_info info = analyze_base_complex(mesh);
   const std::string signature = info.singularity_signature;
   report.components_before = report.components_after = info.components;
   bool first = true;
   std::size_t refined_for = 0;  // the removal for which the mesh was refined
-  std::optional<Hex_mesh> unrefined;  // the mesh before a refinement no removal has followed yet
+  std::optional<std::pair<Hex_mesh, Boundary_features>> unrefined;  // the mesh before a refinement no removal has followed yet
   while (report.steps.size() < options.max_removals) {
     const Sheets_info sheets = analyze_sheets(mesh, options.alpha);
     if (first) report.candidates_at_start = sheets.candidates, first = false;
@@ -127,13 +133,14 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
         report.skipped.push_back({removal, row.weight, c.report.problem});
         continue;
       }
-      Hex_mesh next;
-      std::string problem = resample(mesh, Block_partition{c.block_of_hex, {}}, target, 1, next);
+      Reparam_result sampled;
+      std::string problem = resample(mesh, features, Block_partition{c.block_of_hex, {}}, target, 1, sampled);
+      Hex_mesh& next = sampled.mesh;
       Base_complex_info next_info;
       if (problem.empty()) {
         snap_singular_curves(next, input);
         relax(next);
-        untangle_inverted(next, reference);
+        untangle_inverted(next, sampled.features, reference);
         next_info = analyze_base_complex(next);
         if (!next_info.valid) problem = "the re-parameterized mesh's base-complex is not valid: " + next_info.validity;
         else if (next_info.singularity_signature != signature) problem = "the re-parameterized mesh's singularity signature differs";
@@ -142,16 +149,19 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
                     std::to_string(c.report.blocks_after);
         else if (next_info.components >= info.components) problem = "the components did not decrease";
       }
+      const Quality_summary q = problem.empty() ? summarize_quality(next) : Quality_summary{};
+      if (problem.empty() && q.inverted > 0)
+        problem = "the re-parameterized mesh has " + std::to_string(q.inverted) + " hexes inverted after the local untangling";
       if (!problem.empty()) {
         report.skipped.push_back({removal, row.weight, problem});
         continue;
       }
-      const Quality_summary q = summarize_quality(next);
       mesh = std::move(next);
+      features = std::move(sampled.features);
       info = std::move(next_info);
       report.steps.push_back({removal, info.components, mesh.hexes.size(), row.weight, refined_for == removal,
-                              q.inverted, q.min, std::move(c.report)});
-      if (options.keep_meshes) report.meshes.push_back(mesh);
+                              q.min, std::move(c.report)});
+      if (options.keep_meshes) report.meshes.push_back(mesh), report.features.push_back(features);
       report.components_after = info.components;
       unrefined.reset();
       if (options.progress) options.progress(report.steps.back());
@@ -162,14 +172,15 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
     if (refine && refined_for != removal) {
       // Fig. 13: two hex edges at least on every B-edge, then try again.
       refined_for = removal;
-      Hex_mesh refined;
-      if (resample(mesh, info.block_lattices, target, 2, refined).empty()) {
-        snap_singular_curves(refined, input);
-        if (!unrefined) unrefined = mesh;
-        Base_complex_info refined_info = analyze_base_complex(refined);
+      Reparam_result refined;
+      if (resample(mesh, features, info.block_lattices, target, 2, refined).empty()) {
+        snap_singular_curves(refined.mesh, input);
+        if (!unrefined) unrefined.emplace(mesh, features);
+        Base_complex_info refined_info = analyze_base_complex(refined.mesh);
         if (refined_info.valid && refined_info.singularity_signature == signature &&
             refined_info.components == info.components) {
-          mesh = std::move(refined);
+          mesh = std::move(refined.mesh);
+          features = std::move(refined.features);
           info = std::move(refined_info);
           ++report.refinements;
           continue;
@@ -180,7 +191,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
     break;
   }
   if (report.stopped.empty()) report.stopped = "the limit of removals was reached";
-  if (unrefined) mesh = std::move(*unrefined);  // a refinement serves a removal only
+  if (unrefined) mesh = std::move(unrefined->first);  // a refinement serves a removal only
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

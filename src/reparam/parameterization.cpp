@@ -35,9 +35,6 @@ void Reparameterization::parameterize_face(B_face& f) {
       const double t = edge_param(f.sides[s], static_cast<int>(i));
       f.st[f.side_verts[s][i]] = s == 0 ? Param2{t, 0} : s == 1 ? Param2{1, t} : s == 2 ? Param2{t, 1} : Param2{0, t};
     }
-  f.boundary = true;
-  if (options_.features)
-    for (const std::uint32_t v : f.verts) f.boundary = f.boundary && options_.features->role[v] != Vertex_role::interior;
   if (std::find(f.fixed.begin(), f.fixed.end(), 0) == f.fixed.end()) return;
   const std::size_t folded = solve_face(f, true);
   report_.folded_triangles_mean_value += folded;

@@ -143,7 +143,7 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
   r.sj_before = summarize_quality(input);
 
   stage("re-parameterization");
-  const Boundary_features features = detect_features(input, o.feature_angle);
+  const Boundary_features features = o.features ? *o.features : detect_features(input, o.feature_angle);
   Reparam_options ro;
   ro.target_hexes = o.target_hexes;
   ro.features = &features;
@@ -157,7 +157,7 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
   if (o.optimize) {
     stage("geometry");
     const Feature_curves curves(reference, o.reference ? detect_features(reference, o.feature_angle) : features);
-    finish_geometry(surface, curves, std::move(result.role), o.hausdorff_target, output);
+    finish_geometry(surface, curves, std::move(result.features.role), o.hausdorff_target, output);
     stage("structure optimization");
     r.domains = optimize_domains(output, result.blocks);
   }

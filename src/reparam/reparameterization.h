@@ -73,7 +73,7 @@ struct B_face {
   std::vector<std::array<std::uint32_t, 4>> quads;  ///< face vertices, counter-clockwise in (s, t)
   std::vector<char> fixed;                          ///< by face vertex: on the face's boundary loop
   std::vector<Param2> st;
-  bool boundary = false;
+  bool boundary = false;  ///< held by one block: on the mesh's boundary (set by sample())
   /// Sides 0 (s, 0), 1 (1, t), 2 (s, 1), 3 (0, t), each toward increasing s or t.
   std::array<Edge_view, 4> sides{};
   std::array<std::vector<std::uint32_t>, 4> side_verts;  ///< face vertices along each side, in its direction

@@ -37,7 +37,7 @@ void walk_face(const Block_lattice& l, int f, const Face_view& fv, int P, int Q,
 
 std::uint32_t Reparameterization::add_point(const Point3& p, Vertex_role role) {
   out_.mesh.points.push_back(p);
-  if (options_.features) out_.role.push_back(role);
+  if (options_.features) out_.features.role.push_back(role);
   return static_cast<std::uint32_t>(out_.mesh.points.size() - 1);
 }
 
@@ -55,16 +55,26 @@ Reparam_result Reparameterization::sample() {
   };
   for (const B_edge& e : edges_) node_id(e.verts.front()), node_id(e.verts.back());
   report_.nodes = node.size();
+  // The boundary, by topology: a B-face held by one block, a B-edge on one
+  // (a chord of boundary vertices through a thin part is not).
+  std::vector<int> holders(faces_.size(), 0);
+  for (const auto& views : block_faces_)
+    for (const Face_view& v : views) ++holders[static_cast<std::size_t>(v.id)];
+  std::vector<char> edge_on_boundary(edges_.size(), 0);
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    faces_[f].boundary = holders[f] == 1;
+    if (faces_[f].boundary)
+      for (const Edge_view& side : faces_[f].sides) edge_on_boundary[static_cast<std::size_t>(side.id)] = 1;
+  }
   // B-edges, by arc length.
-  for (B_edge& e : edges_) {
+  for (std::size_t id = 0; id < edges_.size(); ++id) {
+    B_edge& e = edges_[id];
     Vertex_role role = Vertex_role::interior;
-    if (in_role) {
-      bool curve = true, surface = true;
-      for (std::size_t i = 0; i < e.verts.size(); ++i) {
-        surface = surface && (*in_role)[e.verts[i]] != Vertex_role::interior;
-        if (i > 0) curve = curve && feature_edges.count(edge_key(e.verts[i - 1], e.verts[i]));
-      }
-      role = curve ? Vertex_role::curve : surface ? Vertex_role::surface : Vertex_role::interior;
+    if (in_role && edge_on_boundary[id]) {
+      bool curve = true;
+      for (std::size_t i = 1; i < e.verts.size(); ++i)
+        curve = curve && feature_edges.count(edge_key(e.verts[i - 1], e.verts[i]));
+      role = curve ? Vertex_role::curve : Vertex_role::surface;
     }
     e.samples.assign(e.n + 1, 0);
     e.samples[0] = node.at(e.verts.front());
@@ -77,12 +87,18 @@ Reparam_result Reparameterization::sample() {
       const Point3 &a = mesh_.points[e.verts[seg]], &b = mesh_.points[e.verts[seg + 1]];
       e.samples[i] = add_point({a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2])}, role);
     }
+    if (role == Vertex_role::curve)
+      for (int i = 1; i <= e.n; ++i) out_.features.edges.push_back({e.samples[i - 1], e.samples[i]});
   }
   for (B_face& f : faces_) sample_face(f);
   out_.blocks.resize(blocks_.size());
   for (std::size_t b = 0; b < blocks_.size(); ++b) sample_block(b);
   report_.blocks = blocks_.size();
   report_.hexes = out_.mesh.hexes.size();
+  for (const Vertex_role r : out_.features.role) {
+    out_.features.corners += r == Vertex_role::corner;
+    out_.features.curve_vertices += r == Vertex_role::curve;
+  }
   return std::move(out_);
 }
 

@@ -288,7 +288,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
     for (const Correction_step& s : c.steps) {
       const Correction_report& x = s.correction;
       corrected.push_back({{"removal", s.removal}, {"weight", s.weight}, {"components_after", s.components_after},
-                           {"refined_first", s.refined}, {"inverted", s.inverted}, {"sj_min", s.sj_min}, {"middle_blocks", x.middle_blocks}, {"width", x.width},
+                           {"refined_first", s.refined}, {"sj_min", s.sj_min}, {"middle_blocks", x.middle_blocks}, {"width", x.width},
                            {"parallel_edges", x.parallel_edges}, {"forced_corners", x.forced_corners},
                            {"configurations", {{"original", x.original}, {"diagonal", x.diagonal}, {"trigonal", x.trigonal}}},
                            {"diagonal_edges", x.diagonal_edges}, {"paths_tried", x.paths_tried},

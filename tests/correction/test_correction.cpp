@@ -14,6 +14,7 @@
 #include "hexcmap/correction/remove.h"
 #include "singular_drift.h"
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/geometry/features.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -174,6 +175,25 @@ TEST(Correction, AOneHexThickSheetIsRefinedThenCorrected) {
   EXPECT_EQ(analyze_base_complex(m).singularity_signature, b.singularity_signature);
   EXPECT_NEAR(static_cast<double>(m.hexes.size()), static_cast<double>(input.hexes.size()), 0.1 * input.hexes.size());
   EXPECT_LT(singular_curve_drift(input, m), 1e-9 * 12);
+}
+
+// Every mesh kept comes with its features, carried from the input's through
+// the refinement and the removal: on this slab with planar sides they are
+// what detection on the mesh itself finds.
+TEST(CorrectionRemoval, KeepsEachMeshsFeaturesCarriedFromTheInput) {
+  Hex_mesh m = generate::rotated_edge_slab(9, 6, 2, 2);
+  Correction_removal_options o;
+  o.keep_meshes = true;
+  const Correction_removal_report r = remove_by_correction(m, o);
+  EXPECT_GE(r.refinements, 1u);
+  ASSERT_GE(r.meshes.size(), 1u);
+  ASSERT_EQ(r.features.size(), r.meshes.size());
+  for (std::size_t i = 0; i < r.meshes.size(); ++i) {
+    const Boundary_features detected = detect_features(r.meshes[i]);
+    EXPECT_EQ(r.features[i].role, detected.role) << "mesh " << i;
+    EXPECT_EQ(r.features[i].edges.size(), detected.edges.size()) << "mesh " << i;
+    EXPECT_EQ(r.features[i].corners, 8u) << "mesh " << i;
+  }
 }
 
 TEST(CorrectionRemoval, ReachesTheAlignedPillowPairAfterRefining) {

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include "hexcmap/generate/generators.h"
+#include "hexcmap/geometry/features.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/remesh.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -192,6 +193,42 @@ TEST(Remesh, ASingularColumnKeepsItsStructureAtSeveralCounts) {
     EXPECT_EQ(r.sj_after.inverted, 0u);
     EXPECT_GE(r.sj_after.min, std::min(0.3, r.sj_before.min) - 1e-12);
   }
+}
+
+/// A feature edge list with each edge's ends in order, sorted.
+std::vector<std::array<std::uint32_t, 2>> normalized(std::vector<std::array<std::uint32_t, 2>> edges) {
+  for (auto& e : edges)
+    if (e[0] > e[1]) std::swap(e[0], e[1]);
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+// The output's roles and feature edges come from the input's.  On a slab of
+// one layer with planar sides, detection on the output is exact, and the
+// derived features must equal it: corners stay corners, the hex edges along
+// the input's feature curves are the output's, and the B-faces across the
+// slab, all of whose vertices lie on the boundary, are sampled inside
+// (role interior) once the layer is split.
+TEST(Reparameterize, CarriesTheInputsFeaturesToTheOutput) {
+  Hex_mesh m = generate::rotated_edge_slab(9, 6, 1, 2);
+  const Boundary_features in = detect_features(m);
+  const Base_complex_info b = analyze_base_complex(m);
+  ASSERT_TRUE(b.valid) << b.validity;
+  Reparam_options o;
+  o.target_hexes = 8 * m.hexes.size();
+  o.features = &in;
+  Reparam_report rr;
+  const Reparam_result r = reparameterize(m, b.block_lattices, o, rr);
+  const Boundary_features detected = detect_features(r.mesh);
+  ASSERT_EQ(r.features.role.size(), r.mesh.points.size());
+  EXPECT_EQ(r.features.role, detected.role);
+  EXPECT_EQ(r.features.corners, 8u);
+  EXPECT_EQ(r.features.corners, detected.corners);
+  EXPECT_EQ(r.features.curve_vertices, detected.curve_vertices);
+  EXPECT_EQ(normalized(r.features.edges), normalized(detected.edges));
+  EXPECT_GT(std::count(r.features.role.begin(), r.features.role.end(), Vertex_role::interior), 0);
+  Reparam_report plain_report;
+  EXPECT_TRUE(reparameterize(m, b.block_lattices, {}, plain_report).features.role.empty());
 }
 
 /// Rigid-motion invariants of a mesh, in a canonical order: its hexes'

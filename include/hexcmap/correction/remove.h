@@ -18,14 +18,18 @@
 //     hexes are still inverted, untangling (geometry/untangle.h) within
 //     three vertex rings of them, the boundary vertices sliding on the
 //     input's surface and feature curves (corners and singular-curve
-//     vertices fixed), kept when it leaves fewer inverted.  So the
-//     staircases of B''s faces, sampled onto lattices, do not pile up
-//     inverted hexes over the removals, which the final geometry would
-//     inherit;
+//     vertices fixed), kept when it leaves fewer inverted.  Which vertices
+//     are corners, curve or surface points is carried from the input's
+//     features through each re-parameterization (Reparam_options::
+//     features), not detected again on the staircase boundary, whose kinks
+//     would read as corners and hold hexes folded;
 //  4. checks of the re-parameterized mesh: its base-complex is valid, has
-//     fewer components than before and the blocks of B', and its
-//     singularity signature (without lengths) is the input's; otherwise
-//     the candidate is skipped with the reason and the mesh is unchanged.
+//     fewer components than before and the blocks of B', its singularity
+//     signature (without lengths) is the input's, and no hex is inverted
+//     (so the staircases of B''s faces, sampled onto lattices, never pile
+//     up folds over the removals for the final geometry to inherit);
+//     otherwise the candidate is skipped with the reason and the mesh is
+//     unchanged.
 // The loop ends after max_removals removals, or when no candidate passes.
 // Every mesh of the loop has target_hexes hexes (re-parameterization
 // discretizes to it).  B-edges are sampled by arc length along the chains
@@ -43,6 +47,7 @@
 
 #include "hexcmap/correction/correction.h"
 #include "hexcmap/core/hex_mesh.h"
+#include "hexcmap/geometry/features.h"
 
 namespace hexcmap {
 
@@ -65,8 +70,7 @@ struct Correction_step {
   ///@}
   double weight = 0;  ///< the candidate's W
   bool refined = false;  ///< the mesh was re-parameterized with two layers first
-  std::size_t inverted = 0;  ///< hexes inverted in the re-parameterized mesh
-  double sj_min = 0;         ///< its scaled Jacobian minimum
+  double sj_min = 0;  ///< the re-parameterized mesh's scaled Jacobian minimum
   Correction_report correction;  ///< of the candidate removed
 };
 
@@ -88,6 +92,10 @@ struct Correction_removal_report {
   std::size_t refinements = 0;          ///< re-parameterizations with two layers (Fig. 13)
   std::string stopped;  ///< why the loop ended
   std::vector<Hex_mesh> meshes;  ///< with keep_meshes: the mesh after each removal kept
+  /// With keep_meshes, by mesh kept: its boundary roles and feature edges,
+  /// the input's carried through each re-parameterization
+  /// (Reparam_result::features).
+  std::vector<Boundary_features> features;
   double seconds = 0;  ///< wall time of the loop
 };
 

@@ -50,6 +50,12 @@ struct Remesh_options {
   /// feature_angle); null: the input itself.  `align` passes its input
   /// while it re-meshes the aligned mesh.
   const Hex_mesh* reference = nullptr;
+  /// The input's roles and feature edges, when the caller knows them
+  /// (Reparam_result::features of the re-parameterization that made it:
+  /// angle detection misreads the staircase boundary of a mesh sampled
+  /// from corrected blocks); null: detected on the input with
+  /// feature_angle.  \pre by vertex of the input
+  const Boundary_features* features = nullptr;
   double hausdorff_target = 0.01;  ///< what the geometry's trials are judged by (see remesh.cpp)
   Stage_callback stage;          ///< at the start of each stage
 };

@@ -87,10 +87,10 @@ namespace hexcmap {
 struct Reparam_options {
   std::size_t target_hexes = 0;  ///< N; 0: the input mesh's hex count
   /// When set (by vertex of the input), the output's roles are derived:
-  /// a node keeps its vertex's role; a B-edge's points are curve points if
-  /// every mesh edge of it is a feature edge, surface points if every vertex
-  /// of it is on the boundary; a B-face's points are surface points if every
-  /// vertex of it is on the boundary; block points are interior.
+  /// a node keeps its vertex's role; the points of a B-face on the boundary
+  /// (held by one block) are surface points; those of a B-edge on such a
+  /// B-face are curve points if every mesh edge of it is a feature edge,
+  /// surface points otherwise; all other points are interior.
   const Boundary_features* features = nullptr;
   /// The fewest hex edges a B-edge gets (>= 1).  2 inserts layers where a
   /// block is one hex thick (the correction's Fig. 13).
@@ -126,7 +126,11 @@ struct Reparam_report {
 struct Reparam_result {
   Hex_mesh mesh;  ///< the output
   std::vector<Block_lattice> blocks;  ///< the output's block structure (same block order)
-  std::vector<Vertex_role> role;      ///< by output vertex; empty without options.features
+  /// The output's roles (by output vertex, as Reparam_options::features
+  /// derives them) and feature edges (the hex edges of its curve B-edges),
+  /// so that a mesh sampled again from the output keeps the input's
+  /// features; empty without options.features.
+  Boundary_features features;
 };
 
 /// Re-parameterizes and re-discretizes `mesh` block by block (header comment).
