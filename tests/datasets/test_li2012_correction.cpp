@@ -18,7 +18,7 @@ namespace {
 struct Case {
   const char* file;
   std::size_t components_at_most;
-  double sj_min_at_least;          ///< the quality bar met (README, Limits: Sculpture-A's)
+  double sj_min_at_least;          ///< the quality bar met
 };
 
 class Li2012Correction : public ::testing::TestWithParam<Case> {
@@ -67,8 +67,8 @@ TEST_P(Li2012Correction, AsSampledTheSingularCurvesStayOnTheInputs) {
 INSTANTIATE_TEST_SUITE_P(Meshes, Li2012Correction,
                          ::testing::Values(Case{"fandisk/fandisk.mesh", 30, 0.25}, Case{"bone/bone.mesh", 48, 0.25},
                                            Case{"rod/rod.mesh", 33, 0.25}, Case{"hanger/hanger.mesh", 41, 0.25},
-                                           Case{"joint/joint.mesh", 63, 0.25},
-                                           Case{"sculpture/sculpture-A.mesh", 18, 0.05}));
+                                           Case{"joint/joint.mesh", 59, 0.25},
+                                           Case{"sculpture/sculpture-A.mesh", 21, 0.25}));
 
 }  // namespace
 }  // namespace hexcmap
