@@ -119,7 +119,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   report.components_before = report.components_after = info.components;
   bool first = true;
   std::size_t refined_for = 0;  // the removal for which the mesh was refined
-  std::optional<std::pair<Hex_mesh, Boundary_features>> unrefined;  // the mesh before a refinement no removal has followed yet
+  std::optional<Hex_mesh> unrefined;  // the mesh before a refinement no removal has followed yet
   while (report.steps.size() < options.max_removals) {
     const Sheets_info sheets = analyze_sheets(mesh, options.alpha);
     if (first) report.candidates_at_start = sheets.candidates, first = false;
@@ -175,7 +175,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
       Reparam_result refined;
       if (resample(mesh, features, info.block_lattices, target, 2, refined).empty()) {
         snap_singular_curves(refined.mesh, input);
-        if (!unrefined) unrefined.emplace(mesh, features);
+        if (!unrefined) unrefined = mesh;
         Base_complex_info refined_info = analyze_base_complex(refined.mesh);
         if (refined_info.valid && refined_info.singularity_signature == signature &&
             refined_info.components == info.components) {
@@ -191,7 +191,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
     break;
   }
   if (report.stopped.empty()) report.stopped = "the limit of removals was reached";
-  if (unrefined) mesh = std::move(unrefined->first);  // a refinement serves a removal only
+  if (unrefined) mesh = std::move(*unrefined);  // a refinement serves a removal only
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
