@@ -56,7 +56,8 @@ void relax(Hex_mesh& mesh) {
 struct Reference {
   Boundary_surface surface;
   Feature_curves curves;
-  explicit Reference(const Hex_mesh& input) : surface(input), curves(input, detect_features(input)) {}
+  /// \pre `features` detected on `input`
+  Reference(const Hex_mesh& input, const Boundary_features& features) : surface(input), curves(input, features) {}
 };
 
 /// The vertex rings around inverted hexes that untangle_inverted frees:
@@ -112,8 +113,8 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   Correction_removal_report report;
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
   const Hex_mesh input = mesh;  // whose singular curves every mesh of the loop is put back on
-  const Reference reference(input);
   Boundary_features features = detect_features(input);  // the mesh's, carried through the loop
+  const Reference reference(input, features);
   Base_complex_info info = analyze_base_complex(mesh);
   const std::string signature = info.singularity_signature;
   report.components_before = report.components_after = info.components;

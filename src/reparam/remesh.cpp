@@ -143,7 +143,8 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
   r.sj_before = summarize_quality(input);
 
   stage("re-parameterization");
-  const Boundary_features features = o.features ? *o.features : detect_features(input, o.feature_angle);
+  const Boundary_features detected = o.features ? Boundary_features{} : detect_features(input, o.feature_angle);
+  const Boundary_features& features = o.features ? *o.features : detected;
   Reparam_options ro;
   ro.target_hexes = o.target_hexes;
   ro.features = &features;
