@@ -15,6 +15,7 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
   Correction_removal_options co;
   co.max_removals = o.max_removals;
   co.alpha = o.alpha;
+  co.feature_angle = o.feature_angle;
   co.target_hexes = o.target_hexes;
   co.correction.seed = o.seed;
   if (o.progress)

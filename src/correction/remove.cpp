@@ -101,6 +101,7 @@ void untangle_inverted(Hex_mesh& mesh, const Boundary_features& features, const 
 
 std::string correction_removal_options_problem(const Correction_removal_options& o) {
   if (!(std::isfinite(o.alpha) && o.alpha >= 0)) return "alpha must be a finite number >= 0";
+  if (!(o.feature_angle >= 0 && o.feature_angle <= 180)) return "feature_angle must be in [0, 180] degrees";
   if (o.target_hexes > max_target_hexes) return "target_hexes must be at most " + std::to_string(max_target_hexes);
   if (o.correction.paths == 0) return "correction.paths must be at least 1";
   return {};
@@ -113,7 +114,7 @@ Correction_removal_report remove_by_correction(Hex_mesh& mesh, const Correction_
   Correction_removal_report report;
   const std::size_t target = options.target_hexes ? options.target_hexes : mesh.hexes.size();
   const Hex_mesh input = mesh;  // whose singular curves every mesh of the loop is put back on
-  Boundary_features features = detect_features(input);  // the mesh's, carried through the loop
+  Boundary_features features = detect_features(input, options.feature_angle);  // the mesh's, carried through the loop
   const Reference reference(input, features);
   Base_complex_info info = analyze_base_complex(mesh);
   const std::string signature = info.singularity_signature;

@@ -217,6 +217,11 @@ TEST(CorrectionRemoval, TheLibraryRefusesOptionsOutOfRange) {
   o.alpha = std::nan("");
   EXPECT_NE(correction_removal_options_problem(o), "");
   o = {};
+  o.feature_angle = 181;
+  EXPECT_NE(correction_removal_options_problem(o), "");
+  o.feature_angle = std::nan("");
+  EXPECT_NE(correction_removal_options_problem(o), "");
+  o = {};
   o.target_hexes = max_target_hexes + 1;
   EXPECT_NE(correction_removal_options_problem(o), "");
   o = {};

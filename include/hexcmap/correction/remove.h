@@ -57,6 +57,9 @@ namespace hexcmap {
 struct Correction_removal_options {
   std::size_t max_removals = std::numeric_limits<std::size_t>::max();  ///< the paper's p
   double alpha = 6.0;            ///< of W (§4.3)
+  /// Degrees; the input's features (detect_features), which the loop carries
+  /// and its meshes slide on, as align's final remesh reads them.
+  double feature_angle = 35.0;
   std::size_t target_hexes = 0;  ///< 0: the input's hex count
   Correction_options correction;  ///< for each correct_candidate
   bool keep_meshes = false;      ///< keep the mesh after each removal (report.meshes)
@@ -100,8 +103,8 @@ struct Correction_removal_report {
 };
 
 /// Why `options` cannot run, or "" when they can: alpha not a finite number
-/// >= 0, target_hexes above max_target_hexes (reparam/remesh.h), no Yen path
-/// to try (correction.paths 0).
+/// >= 0, feature_angle outside [0, 180] degrees, target_hexes above
+/// max_target_hexes (reparam/remesh.h), no Yen path to try (correction.paths 0).
 std::string correction_removal_options_problem(const Correction_removal_options& options);
 
 /// The loop of the header comment on `mesh`.
