@@ -26,6 +26,7 @@ add_executable(test_cmap
   collapse/test_refine.cpp
   geometry/test_boundary_surface.cpp
   geometry/test_features.cpp
+  geometry/test_shape.cpp
   geometry/test_smooth.cpp
   geometry/test_untangle.cpp)
 target_include_directories(test_cmap PRIVATE support)

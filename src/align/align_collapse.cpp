@@ -569,6 +569,8 @@ void align_by_collapse(Hex_map& h, const Hex_mesh& input, const Hex_mesh& arrays
     const Remesh_report rr = remesh(aligned, remeshed, ro);
     r.reparameterization = rr.reparam;
     r.structure_optimization = rr.domains;
+    r.shape_optimization = rr.shape;
+    r.shape_kept = rr.shape_kept;
     std::string refused;
     if (!rr.problem.empty())
       refused = rr.problem;

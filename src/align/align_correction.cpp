@@ -79,6 +79,8 @@ void align_by_correction(const Hex_mesh& arrays, const Align_options& o, Align_r
       r.reparameterized = true;
       r.reparameterization = rr.reparam;
       r.structure_optimization = rr.domains;
+      r.shape_optimization = rr.shape;
+      r.shape_kept = rr.shape_kept;
       r.sj_after = rr.sj_after;
       r.hausdorff_ratio = rr.hausdorff_ratio;
       break;

@@ -11,12 +11,15 @@ namespace hexcmap {
 namespace {
 
 /// The quality of a vertex's hexes, compared lexicographically: fewer
-/// inverted hexes, then a higher minimum, then a higher mean.
+/// inverted hexes, then a higher minimum, then a higher mean; where both
+/// minima are at or above `floor`, by the mean alone, a rise of the sum of
+/// less than `gain` not counting.
 struct Local_quality {
   std::size_t inverted = 0;
   double min = 1.0, sum = 0;
-  bool better_than(const Local_quality& o) const {
+  bool better_than(const Local_quality& o, double floor = 2.0, double gain = 0) const {
     if (inverted != o.inverted) return inverted < o.inverted;
+    if (min >= floor && o.min >= floor) return sum > o.sum + gain;
     if (min > o.min + 1e-9) return true;
     if (min < o.min - 1e-9) return false;
     return sum > o.sum + 1e-9;
@@ -45,12 +48,12 @@ Point3 onto_role(Vertex_role role, const Point3& p, const Boundary_surface& surf
 }
 
 /// Vertex v of `mesh` moved to the best of `trials`, each first moved onto
-/// what its role slides on (onto_role), by Local_quality::better_than on
-/// `hexes` (v's hexes, of quality `current` where v is); it stays where it
-/// is when none beats that.  Returns whether it moved.
+/// what its role slides on (onto_role), by Local_quality::better_than (with
+/// `floor` and `gain`) on `hexes` (v's hexes, of quality `current` where v
+/// is); it stays where it is when none beats that.  Returns whether it moved.
 bool move_to_best_trial(Hex_mesh& mesh, std::uint32_t v, const std::vector<std::uint32_t>& hexes,
                         const std::vector<Point3>& trials, Vertex_role role, const Boundary_surface& surface,
-                        const Feature_curves& curves, const Local_quality& current) {
+                        const Feature_curves& curves, const Local_quality& current, double floor = 2.0, double gain = 0) {
   const Point3 old = mesh.points[v];
   Local_quality best = current;
   Point3 best_p = old;
@@ -58,7 +61,7 @@ bool move_to_best_trial(Hex_mesh& mesh, std::uint32_t v, const std::vector<std::
     const Point3 p = onto_role(role, trial, surface, curves);
     mesh.points[v] = p;
     const Local_quality q = local_quality(mesh, hexes);
-    if (q.better_than(best)) best = q, best_p = p;
+    if (q.better_than(best, floor, gain)) best = q, best_p = p;
   }
   mesh.points[v] = best_p;
   return best_p != old;
@@ -190,6 +193,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   // hexes: where none of them moved since its last visit, the visit would
   // find what it found then (no move), so only the others are visited.
   std::vector<char> unsettled(nv, 1);
+  const double floor = o.hold_minimum ? r.before.min : 2.0;
   for (; r.passes < o.passes; ++r.passes) {
     std::size_t moves = 0;
     for (std::uint32_t v = 0; v < nv; ++v) {
@@ -209,7 +213,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
       for (int k = 0; k < 3; ++k) blend[k] = (1 - o.step) * old[k] + o.step * avg[k];
       trials.push_back(blend);
       const Local_quality q_old = local_quality(mesh, hexes_at[v]);
-      if (q_old.inverted > 0 || q_old.min < 0.5)
+      if (q_old.inverted > 0 || q_old.min < 0.5 || o.hold_minimum)
         for (const double h : {0.25, 0.1})
           for (int k = 0; k < 3; ++k)
             for (const int sgn : {-1, 1}) {
@@ -217,7 +221,7 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
               p[k] += sgn * h * edge;
               trials.push_back(p);
             }
-      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old)) {
+      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old, floor, o.mean_gain)) {
         ++moves;
         for (const auto h : hexes_at[v])
           for (const auto w : mesh.hexes[h]) unsettled[w] = 1;

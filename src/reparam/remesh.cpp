@@ -9,6 +9,7 @@
 #include "hexcmap/cmap/internal_error.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/shape.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
 #include "hexcmap/optimize/domains.h"
@@ -55,11 +56,14 @@ struct Trial {
 /// smoothed (guarded) and polished, a stage kept only when it leaves the
 /// mesh no worse (no_worse).  The sampled boundary lies on the boundary
 /// quads of the mesh sampled from: (a) suffices when that is the reference.
-/// Where the better misses the Hausdorff target, coverage repair
+/// Then the shape optimization (geometry/shape.h) of the better, when it
+/// has no inverted hex, kept when its Hausdorff ratio stays within the
+/// target or the ratio before, whichever is larger (it never lowers the
+/// minimum).  Where the result misses the Hausdorff target, coverage repair
 /// (cover_reference) on a copy, kept when it lowers the ratio and inverts
 /// nothing.
 void finish_geometry(const Boundary_surface& surface, const Feature_curves& curves, std::vector<Vertex_role> role,
-                     double hausdorff_target, Hex_mesh& out) {
+                     double hausdorff_target, Hex_mesh& out, Remesh_report& report) {
   if (curves.empty())
     for (Vertex_role& r : role)
       if (r == Vertex_role::curve) r = Vertex_role::surface;
@@ -103,6 +107,14 @@ void finish_geometry(const Boundary_surface& surface, const Feature_curves& curv
     }
     Trial t = finish(std::move(projected));
     if (t.better_than(best, hausdorff_target)) best = std::move(t);
+  }
+  if (best.quality.inverted == 0) {
+    Trial t{best.mesh, {}, 0};
+    report.shape = optimize_shape(t.mesh, surface, curves, role);
+    t.quality = report.shape.after;
+    t.hausdorff = hausdorff_ratio(t.mesh, surface);
+    report.shape_kept = t.hausdorff <= std::max(hausdorff_target, best.hausdorff);
+    if (report.shape_kept) best = std::move(t);
   }
   if (best.hausdorff > hausdorff_target) {  // the coverage repair of geometry/smooth.h
     Trial t{best.mesh, {}, 0};
@@ -158,7 +170,7 @@ Remesh_report remesh(Hex_mesh& input, Hex_mesh& output, const Remesh_options& o)
   if (o.optimize) {
     stage("geometry");
     const Feature_curves curves(reference, o.reference ? detect_features(reference, o.feature_angle) : features);
-    finish_geometry(surface, curves, std::move(result.features.role), o.hausdorff_target, output);
+    finish_geometry(surface, curves, std::move(result.features.role), o.hausdorff_target, output, r);
     stage("structure optimization");
     r.domains = optimize_domains(output, result.blocks);
   }

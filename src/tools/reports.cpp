@@ -234,6 +234,15 @@ static Json reparameterization_json(const Reparam_report& r) {
           {"seconds", {{"parameterization", r.seconds_parameterization}, {"sampling", r.seconds_sampling}}}};
 }
 
+static Json shape_json(const Shape_report& r, bool kept) {
+  return {{"ran", r.ran},
+          {"kept", kept},
+          {"reverted_vertices", r.reverted},
+          {"sj_before", {{"min", r.before.min}, {"mean", r.before.mean}}},
+          {"sj_after", {{"min", r.after.min}, {"mean", r.after.mean}}},
+          {"seconds", {{"energy", r.seconds_energy}, {"guard", r.seconds_guard}, {"mean", r.seconds_mean}}}};
+}
+
 static Json domains_json(const Domain_report& r) {
   return {{"edge_domains", r.edge_domains},
           {"face_domains", r.face_domains},
@@ -276,6 +285,7 @@ Json align_json(const std::string& in, const std::string& out, const Align_optio
                             {"hausdorff_ratio", r.hausdorff_collapse}};
   if (o.optimize && o.geometry == Align_geometry::reparameterization) {
     j["reparameterization"] = reparameterization_json(r.reparameterization);
+    j["shape_optimization"] = shape_json(r.shape_optimization, r.shape_kept);
     j["structure_optimization"] = domains_json(r.structure_optimization);
   }
   j["removal"] = r.removal == Align_removal::correction ? "correction" : "collapse";
@@ -374,6 +384,7 @@ Json remesh_json(const std::string& in, const std::string& out, const Remesh_rep
   j["structure_kept"] = r.problem.empty();
   j["problem"] = r.problem;
   j["reparameterization"] = reparameterization_json(r.reparam);
+  j["shape_optimization"] = shape_json(r.shape, r.shape_kept);
   j["structure_optimization"] = domains_json(r.domains);
   j["warnings"] = r.warnings;
   j["seconds"] = r.seconds;
@@ -398,6 +409,13 @@ void print_remesh(std::ostream& o, const std::string& in, const std::string& out
     << "  scaled Jacobian:    min " << fixed(r.sj_before.min, 3) << " -> sampled " << fixed(r.sj_sampled.min, 3)
     << " -> " << fixed(r.sj_after.min, 3) << ", mean " << fixed(r.sj_before.mean, 3) << " -> "
     << fixed(r.sj_sampled.mean, 3) << " -> " << fixed(r.sj_after.mean, 3) << ", inverted " << r.sj_after.inverted
+    << "\n"
+    << "  shape optimization: "
+    << (!r.shape.ran ? std::string("not run (inverted hexes)")
+                     : std::string(r.shape_kept ? "kept" : "not kept (Hausdorff ratio)") + "; SJ min " +
+                           fixed(r.shape.before.min, 3) + " -> " + fixed(r.shape.after.min, 3) + ", mean " +
+                           fixed(r.shape.before.mean, 3) + " -> " + fixed(r.shape.after.mean, 3) + ", " +
+                           std::to_string(r.shape.reverted) + " vertices put back")
     << "\n"
     << "  structure domains:  " << r.domains.edge_domains << " edge, " << r.domains.face_domains << " face; "
     << r.domains.passes << " passes, " << r.domains.taken << " re-placements taken, "

@@ -1,16 +1,22 @@
-// Properties of the Hausdorff measure on generated meshes: it does not
+// Properties on generated meshes of the Hausdorff measure (it does not
 // depend on how the meshes are labelled, its halves swap with the meshes,
 // it is unchanged by a rigid motion of both, and it is at least the
-// distance of every boundary vertex and quad centroid (what the measure
-// sampled before its fine grid) to the other boundary.
+// distance of every boundary vertex and quad centroid, what the measure
+// sampled before its fine grid, to the other boundary) and of the shape
+// optimization (geometry/shape.h).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/boundary_surface.h"
+#include "hexcmap/geometry/features.h"
+#include "hexcmap/geometry/shape.h"
+#include "hexcmap/quality/scaled_jacobian.h"
 
 namespace hexcmap {
 namespace {
@@ -49,6 +55,77 @@ RC_GTEST_PROP(GeometryProperties, HausdorffIgnoresLabelsSwapsHalvesAndBoundsTheO
   generate::random_relabeling(b2, lb);
   const double moved = hausdorff_halves(Boundary_surface(a2), Boundary_surface(b2)).max();
   RC_ASSERT(std::abs(moved - ab.max()) < 1e-9 * std::max(1.0, ab.max()));
+}
+
+/// Vertex v of `m` moved by up to `amount` of its shortest edge in each
+/// coordinate, where that inverts none of its hexes.
+void shake_interior(Hex_mesh& m, const std::vector<Vertex_role>& role, double amount, std::mt19937_64& rng) {
+  const auto at = hexes_at_vertices(m);
+  std::vector<double> shortest(m.points.size(), 1e300);
+  for (const auto& hv : m.hexes)
+    for (const auto& e : hex_edges) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += (m.points[hv[e[0]]][k] - m.points[hv[e[1]]][k]) * (m.points[hv[e[0]]][k] - m.points[hv[e[1]]][k]);
+      shortest[hv[e[0]]] = std::min(shortest[hv[e[0]]], std::sqrt(d2));
+      shortest[hv[e[1]]] = std::min(shortest[hv[e[1]]], std::sqrt(d2));
+    }
+  std::uniform_real_distribution<double> d(-amount, amount);
+  for (std::uint32_t v = 0; v < m.points.size(); ++v) {
+    if (role[v] != Vertex_role::interior) continue;
+    const Point3 old = m.points[v];
+    for (auto& x : m.points[v]) x += d(rng) * shortest[v];
+    for (const auto h : at[v]) {
+      Hex_points p;
+      for (int i = 0; i < 8; ++i) p[i] = m.points[m.hexes[h][i]];
+      if (scaled_jacobian(p) <= 0) {
+        m.points[v] = old;
+        break;
+      }
+    }
+  }
+}
+
+// On grids, singular columns and pillowed grids, moved rigidly and
+// relabelled, with their interiors shaken: the shape optimization never
+// lowers the minimum nor inverts a hex, keeps the corners where they are
+// and the boundary on the reference, and leaves the hexes' vertex ids.
+RC_GTEST_PROP(GeometryProperties, ShapeOptimizationNeverLowersTheMinimumAndKeepsTheBoundary, ()) {
+  const int kind = *rc::gen::inRange(0, 3);
+  Hex_mesh reference;
+  if (kind == 0) {
+    reference = generate::grid(*rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4));
+  } else if (kind == 1) {
+    reference = generate::singular_column(*rc::gen::element(3, 5, 6), *rc::gen::inRange(1, 3), *rc::gen::inRange(1, 3));
+  } else {
+    reference = generate::grid(4, 4, 3);
+    RC_PRE(generate::pillow_box(reference, {1, 1, 1}, {3, 3, 2}));
+  }
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  generate::random_rigid_transform(reference, rng);
+  generate::random_relabeling(reference, rng);
+  const Boundary_features features = detect_features(reference);
+  const Boundary_surface surface(reference);
+  const Feature_curves curves(reference, features);
+  std::vector<Vertex_role> role = features.role;
+  if (curves.empty())
+    for (Vertex_role& r : role)
+      if (r == Vertex_role::curve) r = Vertex_role::surface;
+  Hex_mesh m = reference;
+  shake_interior(m, role, *rc::gen::element(0.1, 0.3, 0.45), rng);
+  const Quality_summary before = summarize_quality(m);
+  RC_PRE(before.inverted == 0u);
+  const Hex_mesh start = m;
+  const Shape_report r = optimize_shape(m, surface, curves, role);
+  RC_ASSERT(r.ran);
+  RC_ASSERT(r.after.inverted == 0u);
+  RC_ASSERT(r.after.min >= before.min);
+  RC_ASSERT(std::abs(summarize_quality(m).min - r.after.min) < 1e-12);
+  RC_ASSERT(m.hexes == start.hexes);
+  const double scale = surface.diagonal();
+  for (std::uint32_t v = 0; v < m.points.size(); ++v) {
+    if (role[v] == Vertex_role::corner) RC_ASSERT(m.points[v] == start.points[v]);
+    if (role[v] != Vertex_role::interior) RC_ASSERT(surface.distance(m.points[v]) <= 1e-9 * scale);
+  }
 }
 
 }  // namespace

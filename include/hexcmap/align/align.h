@@ -48,6 +48,7 @@
 
 #include "hexcmap/correction/remove.h"
 #include "hexcmap/core/hex_mesh.h"
+#include "hexcmap/geometry/shape.h"
 #include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -158,6 +159,8 @@ struct Align_report {
   /// geometry's numbers on the same removals (hexes, quality, Hausdorff).
   bool reparameterized = false;
   Reparam_report reparameterization;  ///< stage 4's re-parameterization (when it ran)
+  Shape_report shape_optimization;  ///< of the re-parameterized mesh (geometry/shape.h)
+  bool shape_kept = false;          ///< Remesh_report::shape_kept
   Domain_report structure_optimization;  ///< of the re-parameterized mesh (optimize/domains.h)
   std::size_t hexes_collapse = 0;  ///< hexes of the collapse geometry (stage 3)
   Quality_summary sj_collapse;     ///< scaled Jacobian of the collapse geometry

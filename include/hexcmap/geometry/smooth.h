@@ -27,6 +27,16 @@ namespace hexcmap {
 struct Smoothing_options {
   int passes = 30;    ///< the most passes; fewer when a pass moves nothing
   double step = 0.5;  ///< weight of the neighbours' average in the first trial
+  /// Mean mode: let m be the mesh's minimum scaled Jacobian when smooth()
+  /// starts.  Where a vertex's hexes are all at or above m, both where it
+  /// is and at a trial, the trial is judged by their mean alone; every
+  /// vertex tries the pattern search.  Elsewhere the lexicographic rule
+  /// holds.  So the mean rises while no hex falls below m.
+  bool hold_minimum = false;
+  /// Mean mode: the least rise of the sum of a vertex's hexes' scaled
+  /// Jacobians that moves it (smaller moves would keep its neighbours
+  /// revisited for little).
+  double mean_gain = 1e-4;
 };
 
 /// What smooth() or polish() did.

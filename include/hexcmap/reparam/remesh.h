@@ -13,7 +13,10 @@
 // untangled with the boundary sliding where that inverts hexes
 // (geometry/untangle.h); each then through guarded smoothing and polish
 // (geometry/smooth.h), each stage kept only when it leaves no more hexes
-// inverted and does not lower the scaled Jacobian minimum; coverage repair
+// inverted and does not lower the scaled Jacobian minimum; the shape
+// optimization of the better (geometry/shape.h: raises the mean, never
+// lowers the minimum), kept when its Hausdorff ratio stays within
+// hausdorff_target or the ratio before; coverage repair
 // (cover_reference) where the result misses hausdorff_target; then the
 // structure optimization of §5.3 (optimize/domains.h: edge and face
 // domains re-sampled, each kept only when its hexes get no worse, so it
@@ -28,6 +31,7 @@
 #include <vector>
 
 #include "hexcmap/core/hex_mesh.h"
+#include "hexcmap/geometry/shape.h"
 #include "hexcmap/optimize/domains.h"
 #include "hexcmap/quality/scaled_jacobian.h"
 #include "hexcmap/reparam/reparameterize.h"
@@ -79,6 +83,8 @@ struct Remesh_report {
   ///@{ Scaled Jacobian of the input, of the sampled mesh, of the output.
   Quality_summary sj_before, sj_sampled, sj_after;
   ///@}
+  Shape_report shape;       ///< the shape optimization (geometry/shape.h), when it ran
+  bool shape_kept = false;  ///< whether the mesh it optimized was kept (see the header comment)
   Domain_report domains;  ///< the structure optimization (optimize/domains.h), when it ran
   double hausdorff_ratio = 0;  ///< boundary distance / bounding-box diagonal
   ///@{ The structure of the input and of the output.

@@ -1,0 +1,62 @@
+#include "hexcmap/geometry/shape.h"
+
+#include <chrono>
+
+#include "hexcmap/geometry/smooth.h"
+#include "hexcmap/geometry/untangle.h"
+
+namespace hexcmap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+Shape_report optimize_shape(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                            const std::vector<Vertex_role>& role, const Shape_options& o) {
+  Shape_report r;
+  r.before = r.after = summarize_quality(mesh);
+  if (r.before.inverted > 0 || mesh.hexes.empty()) return r;
+  r.ran = true;
+  const Hex_mesh start = mesh;
+  auto t = Clock::now();
+
+  Untangle_options energy;
+  energy.surface = &surface;
+  energy.curves = &curves;
+  energy.role = &role;
+  energy.sliding_weight = o.sliding_weight;
+  energy.coverage_weight = o.coverage_weight;
+  std::vector<char> fixed(role.size(), 0);
+  for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
+  untangle(mesh, fixed, energy);
+  smooth(mesh, surface, curves, role);
+  polish(mesh, surface, curves, role);
+  r.seconds_energy = seconds_since(t);
+
+  t = Clock::now();
+  std::vector<char> back(mesh.points.size(), 0);
+  for (bool again = true; again;) {
+    again = false;
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+      if (sj[h] >= r.before.min) continue;
+      for (const auto v : mesh.hexes[h])
+        if (!back[v]) back[v] = 1, mesh.points[v] = start.points[v], again = true, ++r.reverted;
+    }
+  }
+
+  r.seconds_guard = seconds_since(t);
+
+  t = Clock::now();
+  Smoothing_options mean;
+  mean.hold_minimum = true;
+  smooth(mesh, surface, curves, role, mean);
+  polish(mesh, surface, curves, role);
+  r.after = summarize_quality(mesh);
+  r.seconds_mean = seconds_since(t);
+  return r;
+}
+
+}  // namespace hexcmap
