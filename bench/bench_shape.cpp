@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,7 +18,6 @@
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
-#include "hexcmap/geometry/point_ops.h"
 #include "hexcmap/geometry/shape.h"
 #include "hexcmap/io/io.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -36,30 +34,11 @@ void run(const std::string& name, const Hex_mesh& input) {
   if (curves.empty())
     for (Vertex_role& r : role)
       if (r == Vertex_role::curve) r = Vertex_role::surface;
-  std::vector<double> shortest(input.points.size(), std::numeric_limits<double>::max());
-  for (const auto& hv : input.hexes)
-    for (const auto& e : hex_edges) {
-      const double d = distance(input.points[hv[e[0]]], input.points[hv[e[1]]]);
-      shortest[hv[e[0]]] = std::min(shortest[hv[e[0]]], d);
-      shortest[hv[e[1]]] = std::min(shortest[hv[e[1]]], d);
-    }
   Hex_mesh m = input;
-  const auto at = hexes_at_vertices(m);
+  std::vector<char> inner(m.points.size(), 0);
+  for (std::size_t v = 0; v < inner.size(); ++v) inner[v] = role[v] == Vertex_role::interior;
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> shake(-0.3, 0.3);
-  for (std::uint32_t v = 0; v < m.points.size(); ++v) {
-    if (role[v] != Vertex_role::interior) continue;
-    const Point3 old = m.points[v];
-    for (auto& x : m.points[v]) x += shake(rng) * shortest[v];
-    for (const auto h : at[v]) {
-      Hex_points p;
-      for (int i = 0; i < 8; ++i) p[i] = m.points[m.hexes[h][i]];
-      if (scaled_jacobian(p) <= 0) {
-        m.points[v] = old;
-        break;
-      }
-    }
-  }
+  generate::shake_vertices(m, inner, 0.3, rng);
   const Shape_report r = optimize_shape(m, surface, curves, role);
   std::printf("%s: %zu hexes, SJ min %.4f -> %.4f, mean %.4f -> %.4f, %zu vertices put back; "
               "energy %.2f s, guard %.2f s, mean %.2f s\n",

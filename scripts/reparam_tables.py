@@ -5,7 +5,7 @@ from hexcmap's JSON.
 Runs `hexcmap remesh --json` and `hexcmap align --json` (both removals) on
 the meshes of Li et al. 2012 under HEXCMAP_DATASETS (or --datasets) and
 keeps each JSON in --cache (a run whose JSON is there already is not run
-again); --only remesh|align|search|correction|domains prints one table:
+again); --only remesh|align|search|correction|shape|domains prints one table:
 
   scripts/reparam_tables.py --hexcmap build/hexcmap --cache /tmp/reparam-json
 """
@@ -52,7 +52,7 @@ def main():
     p.add_argument("--hexcmap", default="build/hexcmap")
     p.add_argument("--datasets", default=os.environ.get("HEXCMAP_DATASETS"))
     p.add_argument("--cache", required=True)
-    p.add_argument("--only", choices=["remesh", "align", "search", "correction", "domains"])
+    p.add_argument("--only", choices=["remesh", "align", "search", "correction", "shape", "domains"])
     args = p.parse_args()
     if not args.datasets:
         sys.exit("set HEXCMAP_DATASETS or give --datasets")
@@ -65,6 +65,8 @@ def main():
         search_table(args)
     if args.only in (None, "correction"):
         correction_table(args)
+    if args.only in (None, "shape"):
+        shape_table(args)
     if args.only in (None, "domains"):
         domains_table(args)
 
@@ -143,20 +145,40 @@ def correction_table(args):
                   f"{j['inverted_after']} | {j['seconds']:.0f} | {j['stopped']} |")
 
 
-def domains_table(args):
-    """The structure optimization (§5.3) of each remesh and correction align run."""
-    print("| mesh | run | edge + face domains | passes | taken / refused (folded, outside, no better) | SJ min before → after | SJ mean before → after | seconds |")
-    print("|---|---|---|---|---|---|---|---|")
+def reparameterized_runs(args):
+    """(name, kind, JSON) of each remesh run and each correction align run that re-meshed (a removal kept)."""
     runs = [(name, "remesh", lambda name=name: remesh_run(args, name)) for name in REMESH]
     runs += [(name, "align", lambda name=name: align_run(args, name, "correction", ["--removal", "correction"]))
              for name in CORRECTION]
     for name, kind, json_of in runs:
         j = json_of()
-        d = j.get("structure_optimization")
-        if d is None or j.get("candidates_removed", 1) == 0:  # no removal: nothing was re-meshed
+        if j.get("structure_optimization") is None or j.get("candidates_removed", 1) == 0:
             continue
+        yield os.path.basename(name).removesuffix(".mesh"), kind, j
+
+
+def shape_table(args):
+    """The shape optimization (geometry/shape.h) of each remesh and correction align run."""
+    print("| mesh | run | kept | SJ min before → after | SJ mean before → after | vertices put back | seconds (energy + guard + mean) |")
+    print("|---|---|---|---|---|---|---|")
+    for name, kind, j in reparameterized_runs(args):
+        d = j["shape_optimization"]
+        t = d["seconds"]
+        kept = ("yes" if d["kept"] else "no (Hausdorff)") if d["ran"] else "not run (inverted)"
+        print(f"| {name} | {kind} | {kept} | {d['sj_before']['min']:.3f} → {d['sj_after']['min']:.3f} | "
+              f"{d['sj_before']['mean']:.4f} → {d['sj_after']['mean']:.4f} | {d['reverted_vertices']} | "
+              f"{t['energy'] + t['guard'] + t['mean']:.1f} ({t['energy']:.1f} + {t['guard']:.1f} + {t['mean']:.1f}) |")
+    print()
+
+
+def domains_table(args):
+    """The structure optimization (§5.3) of each remesh and correction align run."""
+    print("| mesh | run | edge + face domains | passes | taken / refused (folded, outside, no better) | SJ min before → after | SJ mean before → after | seconds |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, kind, j in reparameterized_runs(args):
+        d = j["structure_optimization"]
         f = d["refused"]
-        print(f"| {os.path.basename(name).removesuffix('.mesh')} | {kind} | {d['edge_domains']} + {d['face_domains']} | {d['passes']} | "
+        print(f"| {name} | {kind} | {d['edge_domains']} + {d['face_domains']} | {d['passes']} | "
               f"{d['taken']} / {f['folded'] + f['clamped'] + f['no_better']} ({f['folded']}, {f['clamped']}, {f['no_better']}) | "
               f"{d['sj_before']['min']:.3f} → {d['sj_after']['min']:.3f} | {d['sj_before']['mean']:.4f} → {d['sj_after']['mean']:.4f} | "
               f"{d['seconds']:.1f} |")

@@ -1,9 +1,12 @@
 #include "hexcmap/generate/generators.h"
 
+#include "hexcmap/quality/scaled_jacobian.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -381,6 +384,35 @@ void random_hex_frames(Hex_mesh& mesh, std::mt19937_64& rng) {
     const Hex_vertices old = h;
     for (int k = 0; k < 8; ++k) h[k] = old[r[k]];
   }
+}
+
+std::size_t shake_vertices(Hex_mesh& mesh, const std::vector<char>& moves, double amount, std::mt19937_64& rng) {
+  std::vector<double> shortest(mesh.points.size(), std::numeric_limits<double>::max());
+  for (const auto& hv : mesh.hexes)
+    for (const auto& e : hex_edges) {
+      const auto &a = mesh.points[hv[e[0]]], &b = mesh.points[hv[e[1]]];
+      const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      shortest[hv[e[0]]] = std::min(shortest[hv[e[0]]], d);
+      shortest[hv[e[1]]] = std::min(shortest[hv[e[1]]], d);
+    }
+  const auto at = hexes_at_vertices(mesh);
+  std::uniform_real_distribution<double> d(-amount, amount);
+  std::size_t moved = 0;
+  for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
+    if (!moves[v] || at[v].empty()) continue;
+    const Point3 old = mesh.points[v];
+    for (auto& x : mesh.points[v]) x += d(rng) * shortest[v];
+    const bool inverts = std::any_of(at[v].begin(), at[v].end(), [&](std::uint32_t h) {
+      Hex_points p;
+      for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
+      return scaled_jacobian(p) <= 0;
+    });
+    if (inverts)
+      mesh.points[v] = old;
+    else
+      ++moved;
+  }
+  return moved;
 }
 
 }  // namespace hexcmap::generate

@@ -123,5 +123,30 @@ TEST(Generators, RandomTransformsKeepQualityAndRelabelingKeepsCounts) {
   EXPECT_VALID_HEX_MAP(map);
 }
 
+// Only the chosen vertices move, each by at most `amount` of its shortest
+// edge per coordinate, and no hex is inverted, even by shakes as large as
+// the edges.
+TEST(Generators, ShakeVerticesMovesTheChosenOnesAndInvertsNothing) {
+  const Hex_mesh grid = generate::grid(3, 3, 3);
+  for (const double amount : {0.2, 1.0}) {
+    Hex_mesh m = grid;
+    std::vector<char> moves(m.points.size(), 0);
+    for (std::size_t v = 0; v < moves.size(); v += 2) moves[v] = 1;
+    std::mt19937_64 rng(3);
+    const std::size_t moved = generate::shake_vertices(m, moves, amount, rng);
+    EXPECT_GT(moved, 0u);
+    std::size_t changed = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+      if (!moves[v]) {
+        EXPECT_EQ(m.points[v], grid.points[v]) << v;
+      }
+      for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(m.points[v][k] - grid.points[v][k]), amount) << v;
+      changed += m.points[v] != grid.points[v];
+    }
+    EXPECT_EQ(changed, moved);
+    EXPECT_EQ(summarize_quality(m).inverted, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace hexcmap

@@ -57,34 +57,6 @@ RC_GTEST_PROP(GeometryProperties, HausdorffIgnoresLabelsSwapsHalvesAndBoundsTheO
   RC_ASSERT(std::abs(moved - ab.max()) < 1e-9 * std::max(1.0, ab.max()));
 }
 
-/// Vertex v of `m` moved by up to `amount` of its shortest edge in each
-/// coordinate, where that inverts none of its hexes.
-void shake_interior(Hex_mesh& m, const std::vector<Vertex_role>& role, double amount, std::mt19937_64& rng) {
-  const auto at = hexes_at_vertices(m);
-  std::vector<double> shortest(m.points.size(), 1e300);
-  for (const auto& hv : m.hexes)
-    for (const auto& e : hex_edges) {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) d2 += (m.points[hv[e[0]]][k] - m.points[hv[e[1]]][k]) * (m.points[hv[e[0]]][k] - m.points[hv[e[1]]][k]);
-      shortest[hv[e[0]]] = std::min(shortest[hv[e[0]]], std::sqrt(d2));
-      shortest[hv[e[1]]] = std::min(shortest[hv[e[1]]], std::sqrt(d2));
-    }
-  std::uniform_real_distribution<double> d(-amount, amount);
-  for (std::uint32_t v = 0; v < m.points.size(); ++v) {
-    if (role[v] != Vertex_role::interior) continue;
-    const Point3 old = m.points[v];
-    for (auto& x : m.points[v]) x += d(rng) * shortest[v];
-    for (const auto h : at[v]) {
-      Hex_points p;
-      for (int i = 0; i < 8; ++i) p[i] = m.points[m.hexes[h][i]];
-      if (scaled_jacobian(p) <= 0) {
-        m.points[v] = old;
-        break;
-      }
-    }
-  }
-}
-
 // On grids, singular columns and pillowed grids, moved rigidly and
 // relabelled, with their interiors shaken: the shape optimization never
 // lowers the minimum nor inverts a hex, keeps the corners where they are
@@ -111,7 +83,9 @@ RC_GTEST_PROP(GeometryProperties, ShapeOptimizationNeverLowersTheMinimumAndKeeps
     for (Vertex_role& r : role)
       if (r == Vertex_role::curve) r = Vertex_role::surface;
   Hex_mesh m = reference;
-  shake_interior(m, role, *rc::gen::element(0.1, 0.3, 0.45), rng);
+  std::vector<char> inner(m.points.size(), 0);
+  for (std::size_t v = 0; v < inner.size(); ++v) inner[v] = role[v] == Vertex_role::interior;
+  generate::shake_vertices(m, inner, *rc::gen::element(0.1, 0.3, 0.45), rng);
   const Quality_summary before = summarize_quality(m);
   RC_PRE(before.inverted == 0u);
   const Hex_mesh start = m;

@@ -120,4 +120,11 @@ void random_relabeling(Hex_mesh& mesh, std::mt19937_64& rng);
 /// oriented hex (which corner is 0, which face is the bottom), at random.
 void random_hex_frames(Hex_mesh& mesh, std::mt19937_64& rng);
 
+/// \pre moves.size() == mesh.points.size()
+/// Each vertex v with moves[v], in id order, moved in each coordinate by a
+/// uniform random amount in [-amount, amount] times its shortest edge; a
+/// move that would leave one of its hexes with a scaled Jacobian <= 0 is
+/// not made.  Returns the vertices moved.
+std::size_t shake_vertices(Hex_mesh& mesh, const std::vector<char>& moves, double amount, std::mt19937_64& rng);
+
 }  // namespace hexcmap::generate
