@@ -30,7 +30,7 @@ add_executable(test_cmap
   geometry/test_smooth.cpp
   geometry/test_untangle.cpp)
 target_include_directories(test_cmap PRIVATE support)
-target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap GTest::gtest_main hexcmap_warnings)
+target_link_libraries(test_cmap PRIVATE hexcmap::hexcmap TBB::tbb GTest::gtest_main hexcmap_warnings)
 gtest_discover_tests(test_cmap DISCOVERY_TIMEOUT 60)
 
 # The Coq model of sheet collapse run against the code (proofs/).

@@ -9,6 +9,9 @@
 #include <deque>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace hexcmap {
 namespace {
 
@@ -60,6 +63,10 @@ struct Problem {
   std::vector<std::uint32_t> active;
   double eps = 1;
   static constexpr double theta = 0.5;
+  /// Per active hex: its smallest D, then per corner its energy and the 9
+  /// components of the energy's derivative along its 3 edges (evaluate()).
+  static constexpr std::size_t terms_per_hex = 1 + 8 * 10;
+  mutable std::vector<double> terms;
 
   double penalty(const std::vector<double>& x, std::vector<double>& grad) const {
     double e = 0;
@@ -91,36 +98,56 @@ struct Problem {
   /// Energy and gradient at x (free vertex coordinates).
   double evaluate(const std::vector<double>& x, std::vector<double>& grad, double* min_det = nullptr) const {
     std::fill(grad.begin(), grad.end(), 0.0);
-    double e = 0, md = std::numeric_limits<double>::max();
     auto position = [&](std::uint32_t v, int k) {
       return slot[v] >= 0 ? x[3 * slot[v] + k] : mesh.points[v][k];
     };
-    for (const std::uint32_t h : active) {
-      const auto& hv = mesh.hexes[h];
-      const double s = scale[h];
+    // Each hex's terms in parallel (they read x only), then summed in hex
+    // order by one thread: the sums, and so the result, do not depend on
+    // the number of threads.
+    terms.resize(active.size() * terms_per_hex);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, active.size(), 256), [&](const auto& range) {
+      for (std::size_t a = range.begin(); a != range.end(); ++a) {
+        const auto& hv = mesh.hexes[active[a]];
+        const double s = scale[active[a]];
+        double* t = &terms[a * terms_per_hex];  // min D, then per corner: E, dE/dp (3 x 3)
+        t[0] = std::numeric_limits<double>::max();
+        for (int i = 0; i < 8; ++i) {
+          double* ti = t + 1 + 10 * i;
+          M3 J;
+          for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k)
+              J[k][c] = (position(hv[hex_corner_neighbours[i][c]], k) - position(hv[i], k)) / s;
+          const double D = det(J);
+          t[0] = std::min(t[0], D);
+          const double root = std::sqrt(eps * eps + D * D);
+          const double chi = (D + root) / 2, dchi = (1 + D / root) / 2;
+          double T = 0;
+          for (const auto& row : J)
+            for (const double v : row) T += v * v;
+          const double c23 = std::pow(chi, -2.0 / 3.0);
+          const double f = T * c23, g = (D * D + 1) / chi;
+          ti[0] = (1 - theta) * f + theta * g;
+          // dE/dJ = (1-theta) [2 J chi^(-2/3) - 2/3 T chi^(-5/3) dchi cof] + theta [2D/chi - (D^2+1)/chi^2 dchi] cof
+          const M3 cof = cofactor(J);
+          const double a2 = (1 - theta) * 2 * c23;
+          const double b = (1 - theta) * (-2.0 / 3.0) * T * c23 / chi * dchi + theta * (2 * D / chi - (D * D + 1) / (chi * chi) * dchi);
+          for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k) ti[1 + 3 * c + k] = (a2 * J[k][c] + b * cof[k][c]) / s;
+        }
+      }
+    });
+    double e = 0, md = std::numeric_limits<double>::max();
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const auto& hv = mesh.hexes[active[a]];
+      const double* t = &terms[a * terms_per_hex];
+      md = std::min(md, t[0]);
       for (int i = 0; i < 8; ++i) {
-        M3 J;
-        for (int c = 0; c < 3; ++c)
-          for (int k = 0; k < 3; ++k)
-            J[k][c] = (position(hv[hex_corner_neighbours[i][c]], k) - position(hv[i], k)) / s;
-        const double D = det(J);
-        md = std::min(md, D);
-        const double root = std::sqrt(eps * eps + D * D);
-        const double chi = (D + root) / 2, dchi = (1 + D / root) / 2;
-        double T = 0;
-        for (const auto& row : J)
-          for (const double v : row) T += v * v;
-        const double c23 = std::pow(chi, -2.0 / 3.0);
-        const double f = T * c23, g = (D * D + 1) / chi;
-        e += (1 - theta) * f + theta * g;
-        // dE/dJ = (1-theta) [2 J chi^(-2/3) - 2/3 T chi^(-5/3) dchi cof] + theta [2D/chi - (D^2+1)/chi^2 dchi] cof
-        const M3 cof = cofactor(J);
-        const double a = (1 - theta) * 2 * c23;
-        const double b = (1 - theta) * (-2.0 / 3.0) * T * c23 / chi * dchi + theta * (2 * D / chi - (D * D + 1) / (chi * chi) * dchi);
+        const double* ti = t + 1 + 10 * i;
+        e += ti[0];
         for (int c = 0; c < 3; ++c) {
           const std::uint32_t n = hv[hex_corner_neighbours[i][c]];
           for (int k = 0; k < 3; ++k) {
-            const double d = (a * J[k][c] + b * cof[k][c]) / s;
+            const double d = ti[1 + 3 * c + k];
             if (slot[n] >= 0) grad[3 * slot[n] + k] += d;
             if (slot[hv[i]] >= 0) grad[3 * slot[hv[i]] + k] -= d;
           }
@@ -214,7 +241,7 @@ std::size_t inverted_corners(const Hex_mesh& mesh) {
 Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o) {
   Untangle_report r;
   r.inverted_corners_before = inverted_corners(mesh);
-  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1), {}, {}, {}};
+  Problem p{mesh, {}, std::vector<std::int64_t>(mesh.points.size(), -1), {}, {}, {}, 1, {}};
   const bool sliding = o.surface && o.curves && o.role;
   const auto slides = [&](std::size_t v) {
     if (!sliding || fixed[v]) return false;

@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include <tbb/global_control.h>
+
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/untangle.h"
 #include "hexcmap/quality/scaled_jacobian.h"
@@ -32,6 +34,30 @@ TEST(Untangle, RandomlyTangledInteriorIsFreedWithTheBoundaryHeld) {
       EXPECT_EQ(m.points[v], before.points[v]);
     }
   }
+}
+
+// The energy's hex terms are evaluated in parallel and summed in hex order:
+// one thread and all cores give the same points, bit for bit.
+TEST(Untangle, OneThreadAndAllCoresGiveTheSameMesh) {
+  Hex_mesh m = generate::grid(12, 12, 12);
+  std::vector<char> fixed(m.points.size(), 0);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> shake(-0.8, 0.8);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    const auto& p = m.points[v];
+    fixed[v] = p[0] == 0 || p[1] == 0 || p[2] == 0 || p[0] == 12 || p[1] == 12 || p[2] == 12;
+    if (!fixed[v])
+      for (auto& x : m.points[v]) x += shake(rng);
+  }
+  ASSERT_GT(summarize_quality(m).inverted, 10u);
+  Hex_mesh serial = m, parallel = m;
+  {
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    untangle(serial, fixed);
+  }
+  untangle(parallel, fixed);
+  EXPECT_EQ(serial.points, parallel.points);
+  EXPECT_NE(serial.points, m.points);
 }
 
 TEST(Untangle, SlidingBoundaryStaysOnTheReferenceAndCornersStay) {
