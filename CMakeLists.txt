@@ -46,7 +46,7 @@ add_subdirectory(src)
 # ---- command-line tool ---------------------------------------------------
 add_executable(hexcmap_cli src/tools/hexcmap.cpp src/tools/cli.cpp src/tools/reports.cpp src/tools/table.cpp)
 set_target_properties(hexcmap_cli PROPERTIES OUTPUT_NAME hexcmap)
-target_link_libraries(hexcmap_cli PRIVATE hexcmap_align hexcmap_reparam hexcmap_report hexcmap_io hexcmap_generate hexcmap_view CLI11::CLI11 nlohmann_json::nlohmann_json hexcmap_warnings)
+target_link_libraries(hexcmap_cli PRIVATE hexcmap_align hexcmap_reparam hexcmap_report hexcmap_io hexcmap_generate hexcmap_view CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb hexcmap_warnings)
 
 if(HEXCMAP_BUILD_TESTS)
   enable_testing()

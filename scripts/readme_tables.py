@@ -19,7 +19,8 @@ def tables(lines):
     while i < len(lines):
         if lines[i].lstrip().startswith("|") and i + 1 < len(lines) and lines[i + 1].lstrip().startswith("|---"):
             j = i + 2
-            while j < len(lines) and lines[j].lstrip().startswith("|"):
+            while j < len(lines) and lines[j].lstrip().startswith("|") and not (
+                    j + 1 < len(lines) and lines[j + 1].lstrip().startswith("|---")):
                 j += 1
             found.append((i, j, lines[i].strip()))
             i = j

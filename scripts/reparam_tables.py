@@ -143,6 +143,7 @@ def correction_table(args):
                   f"{j['candidates_removed']}{skipped} | {patches} | {j['hexes_before']} → {j['hexes_after']} | "
                   f"{j['sj_after']['min']:.3f} / {j['sj_after']['mean']:.3f} | {j['hausdorff_ratio']:.4f} | "
                   f"{j['inverted_after']} | {j['seconds']:.0f} | {j['stopped']} |")
+    print()
 
 
 def reparameterized_runs(args):

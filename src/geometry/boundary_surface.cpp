@@ -1,5 +1,7 @@
 #include "hexcmap/geometry/boundary_surface.h"
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -171,10 +173,12 @@ std::pair<double, std::size_t> farthest(const std::vector<Point3>& samples, cons
 }
 
 /// farthest() over all of `samples`, split in contiguous chunks over the
-/// machine's cores (at most 8); the result is the serial one: chunks are
-/// combined in order, a later chunk winning only when strictly farther.
+/// threads oneTBB may use (all cores unless a tbb::global_control limits
+/// them; at most 8); the result is the serial one: chunks are combined in
+/// order, a later chunk winning only when strictly farther.
 std::pair<double, std::size_t> farthest(const std::vector<Point3>& samples, const Boundary_surface& surface) {
-  const std::size_t cores = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+  const std::size_t cores = std::clamp<std::size_t>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism), 1, 8);
   const std::size_t chunks = samples.size() < 4096 ? 1 : cores;
   std::vector<std::pair<double, std::size_t>> part(chunks);
   // The first query builds the AABB tree (lazily, in CGAL): here, before

@@ -11,6 +11,25 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// Every hex of `mesh` below `floor` gets its vertices' positions in
+/// `back`, again for the hexes that puts below it, until none is (every hex
+/// of `back` is at or above `floor`, so a hex all put back is too).
+/// Returns the vertices put back.
+std::size_t put_back_below(Hex_mesh& mesh, const Hex_mesh& back, double floor) {
+  std::size_t moved = 0;
+  std::vector<char> done(mesh.points.size(), 0);
+  for (bool again = true; again;) {
+    again = false;
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+      if (sj[h] >= floor) continue;
+      for (const auto v : mesh.hexes[h])
+        if (!done[v]) done[v] = 1, mesh.points[v] = back.points[v], again = true, ++moved;
+    }
+  }
+  return moved;
+}
+
 }  // namespace
 
 Shape_report optimize_shape(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
@@ -36,24 +55,18 @@ Shape_report optimize_shape(Hex_mesh& mesh, const Boundary_surface& surface, con
   r.seconds_energy = seconds_since(t);
 
   t = Clock::now();
-  std::vector<char> back(mesh.points.size(), 0);
-  for (bool again = true; again;) {
-    again = false;
-    const std::vector<double> sj = scaled_jacobians(mesh);
-    for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
-      if (sj[h] >= r.before.min) continue;
-      for (const auto v : mesh.hexes[h])
-        if (!back[v]) back[v] = 1, mesh.points[v] = start.points[v], again = true, ++r.reverted;
-    }
-  }
-
+  r.reverted = put_back_below(mesh, start, r.before.min);
   r.seconds_guard = seconds_since(t);
 
   t = Clock::now();
+  const Hex_mesh guarded = mesh;
   Smoothing_options mean;
   mean.hold_minimum = true;
   smooth(mesh, surface, curves, role, mean);
   polish(mesh, surface, curves, role);
+  // The smoothing's and the polish's rule lets a minimum within 1e-9 of
+  // the old one count as a tie: what that lost is put back, exactly.
+  r.reverted += put_back_below(mesh, guarded, r.before.min);
   r.after = summarize_quality(mesh);
   r.seconds_mean = seconds_since(t);
   return r;

@@ -11,12 +11,14 @@
 #include <iostream>
 #include <limits>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include "cli.h"
 #include "hexcmap/align/align.h"
@@ -418,6 +420,11 @@ int main(int argc, char** argv) {
   app.fallthrough();  // the reading options, after the subcommand too
   Reading rd;
   add_reading_options(app, rd);
+  unsigned threads = 0;
+  app.add_option("--threads", threads,
+                 "threads of the parallel parts (untangling, structure domains, Hausdorff ratio; default: all cores)")
+      ->check(CLI::Range(1u, 256u))
+      ->group("Parallelism");
   Writing w;
   Analysis_commands an;
   add_analyses(app, rd, w, an);
@@ -437,6 +444,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? ok : usage;
   }
+  std::optional<tbb::global_control> thread_limit;
+  if (threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
   if (table.chosen()) return table.run();
   rd.limits.max_bytes = rd.max_input_mib << 20;
 

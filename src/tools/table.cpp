@@ -24,6 +24,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -502,6 +503,16 @@ int Table_command::run() const {
     passed.push_back("--" + o->get_lnames().front());
     if (o->get_expected_max() != 0)
       for (const auto& v : o->reduced_results()) passed.push_back(v);
+  }
+  // Each align's threads: the tool's --threads, else the cores shared by
+  // the aligns running at once (more would have them compete for cores).
+  if (const CLI::Option* t = command_->get_parent()->get_option_no_throw("--threads"); t && t->count() > 0) {
+    passed.push_back("--threads");
+    passed.push_back(t->reduced_results().front());
+  } else if (jobs_ > 1) {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    passed.push_back("--threads");
+    passed.push_back(std::to_string(std::max(1u, cores / static_cast<unsigned>(jobs_))));
   }
   for (const Passed_option& p : passed_) {
     if (p.option->count() == 0) continue;

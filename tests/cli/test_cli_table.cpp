@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_fixture.h"
@@ -175,6 +176,27 @@ TEST_F(CliTable, TheReadingOptionsArePassedToEachAlign) {
   expect_nothing_left();
 }
 
+// With -j N each align gets its share of the cores (--threads cores / N,
+// at least 1), so that the aligns do not compete for them; the tool's
+// --threads goes to each align as given.  The rows are the aligns' alone
+// whatever their threads (JsonRowsAreTheAlignsOfEachMeshAlone).
+TEST_F(CliTable, EachAlignGetsItsShareOfTheCores) {
+  const std::string meshes = " " + path("pair.mesh") + " " + path("column.mesh");
+  const Cli_run two = run("table --json -j 2" + meshes);
+  ASSERT_EQ(two.status, 0) << two.err;
+  const unsigned share = std::max(1u, std::thread::hardware_concurrency() / 2);
+  EXPECT_EQ(Json::parse(two.out)["align_options"], Json::array({"--threads", std::to_string(share)}));
+  const Cli_run one = run("table --json" + meshes);
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(Json::parse(one.out)["align_options"], Json::array());
+  for (const std::string args : {"--threads 3 table --json -j 2", "table --json -j 2 --threads 3"}) {
+    const Cli_run given = run(args + meshes);
+    ASSERT_EQ(given.status, 0) << args << given.err;
+    EXPECT_EQ(Json::parse(given.out)["align_options"], Json::array({"--threads", "3"})) << args;
+  }
+  expect_nothing_left();
+}
+
 TEST_F(CliTable, PaperRowsGoUnderTheModelsOfTable1) {
   ASSERT_EQ(run("generate column 5 2 3 -o " + path("Rod.mesh")).status, 0);  // named as a model of Table 1
   const std::string meshes = " " + path("Rod.mesh") + " " + path("column.mesh");
@@ -199,7 +221,8 @@ TEST_F(CliTable, PaperRowsGoUnderTheModelsOfTable1) {
 TEST_F(CliTable, BadArgumentsAreUsageErrorsBeforeAnyRow) {
   const std::string mesh = path("column.mesh");
   for (const std::string bad : {"-j 0", "-j -1", "-j x", "-j 100000", "-j", "--json --csv", "--csv --markdown",
-                                "--no-such-option", "-p x", "--order sideways", "--target-hexes 0",
+                                "--no-such-option", "-p x", "--order sideways", "--target-hexes 0", "--threads 0",
+                                "--threads x",
                                 "--removal collapse --seed 3" /* refused by align itself: a correction option */}) {
     const Cli_run r = run("table " + mesh + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;

@@ -13,7 +13,9 @@
 //     hex is below m.  A hex whose vertices are all back is as it was, so
 //     the loop ends, with every hex at or above m.
 //  3. Mean: smooth() in mean mode (hold_minimum: the mean rises, no hex
-//     falls below the minimum), then polish().
+//     falls below the minimum), then polish(); their rule counts a minimum
+//     within 1e-9 of the old one as a tie, so the guard of stage 2 runs
+//     again, back to the positions stage 2 left (all at or above m).
 // Each stage moves a boundary vertex only onto the reference by its role
 // (smooth.h), so the result lies on the reference as the start did.
 #pragma once
@@ -37,7 +39,7 @@ struct Shape_options {
 /// What optimize_shape() did.
 struct Shape_report {
   bool ran = false;            ///< false: the mesh had an inverted hex and was left as it was
-  std::size_t reverted = 0;    ///< vertices stage 2 put back
+  std::size_t reverted = 0;    ///< vertices the guards put back (stage 2 and after stage 3)
   ///@{ The mesh's quality before and after.
   Quality_summary before, after;
   ///@}
