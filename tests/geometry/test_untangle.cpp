@@ -11,18 +11,25 @@
 namespace hexcmap {
 namespace {
 
-TEST(Untangle, RandomlyTangledInteriorIsFreedWithTheBoundaryHeld) {
-  Hex_mesh m = generate::grid(5, 5, 5);
-  std::vector<char> fixed(m.points.size(), 0);
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> shake(-0.9, 0.9);
+/// An n^3 grid whose inner vertices are shaken by up to `amount` in each
+/// coordinate (hexes fold); `fixed` gets its boundary vertices.
+Hex_mesh tangled_grid(int n, double amount, std::uint64_t seed, std::vector<char>& fixed) {
+  Hex_mesh m = generate::grid(n, n, n);
+  fixed.assign(m.points.size(), 0);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> shake(-amount, amount);
   for (std::size_t v = 0; v < m.points.size(); ++v) {
     const auto& p = m.points[v];
-    const bool boundary = p[0] == 0 || p[1] == 0 || p[2] == 0 || p[0] == 5 || p[1] == 5 || p[2] == 5;
-    fixed[v] = boundary;
-    if (!boundary)
+    fixed[v] = p[0] == 0 || p[1] == 0 || p[2] == 0 || p[0] == n || p[1] == n || p[2] == n;
+    if (!fixed[v])
       for (auto& x : m.points[v]) x += shake(rng);
   }
+  return m;
+}
+
+TEST(Untangle, RandomlyTangledInteriorIsFreedWithTheBoundaryHeld) {
+  std::vector<char> fixed;
+  Hex_mesh m = tangled_grid(5, 0.9, 9, fixed);
   const Hex_mesh before = m;
   ASSERT_GT(summarize_quality(m).inverted, 10u);
   const Untangle_report r = untangle(m, fixed);
@@ -39,16 +46,8 @@ TEST(Untangle, RandomlyTangledInteriorIsFreedWithTheBoundaryHeld) {
 // The energy's hex terms are evaluated in parallel and summed in hex order:
 // one thread and all cores give the same points, bit for bit.
 TEST(Untangle, OneThreadAndAllCoresGiveTheSameMesh) {
-  Hex_mesh m = generate::grid(12, 12, 12);
-  std::vector<char> fixed(m.points.size(), 0);
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> shake(-0.8, 0.8);
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    const auto& p = m.points[v];
-    fixed[v] = p[0] == 0 || p[1] == 0 || p[2] == 0 || p[0] == 12 || p[1] == 12 || p[2] == 12;
-    if (!fixed[v])
-      for (auto& x : m.points[v]) x += shake(rng);
-  }
+  std::vector<char> fixed;
+  Hex_mesh m = tangled_grid(12, 0.8, 4, fixed);
   ASSERT_GT(summarize_quality(m).inverted, 10u);
   Hex_mesh serial = m, parallel = m;
   {
