@@ -7,11 +7,14 @@
 // steps of 0.25 and 0.1 times its mean edge length along the axes.  A
 // boundary vertex's trials are projected onto the reference boundary
 // surface.  The best trial is kept if it beats the current position, judged
-// lexicographically on the vertex's hexes: fewer inverted, higher minimum,
-// higher mean scaled Jacobian.  So no pass makes any vertex's neighbourhood
-// worse.  Each vertex moves by its role (geometry/features.h): a corner does
-// not move, a curve vertex's trials are projected onto the feature curves, a
-// surface vertex's onto the boundary surface, an interior vertex is free.
+// lexicographically on the vertex's hexes: fewer inverted, higher minimum
+// (a difference within 1e-9 is a tie), higher mean scaled Jacobian.  So no
+// pass makes any vertex's neighbourhood worse (in mean mode, see
+// Smoothing_options::hold_minimum, its mean rises and its minimum stays at
+// or above the mesh's).  Each vertex moves by its role (geometry/features.h):
+// a corner does not move, a curve vertex's trials are projected onto the
+// feature curves, a surface vertex's onto the boundary surface, an interior
+// vertex is free.
 #pragma once
 
 #include <vector>
