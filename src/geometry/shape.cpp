@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "hexcmap/core/stopwatch.h"
 #include "hexcmap/geometry/smooth.h"
 #include "hexcmap/geometry/untangle.h"
 
@@ -9,7 +10,6 @@ namespace hexcmap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// Every hex of `mesh` below `floor` gets its vertices' positions in
 /// `back`, again for the hexes that puts below it, until none is (every hex

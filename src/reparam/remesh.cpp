@@ -7,6 +7,7 @@
 
 #include "hexcmap/cmap/build_error.h"
 #include "hexcmap/cmap/internal_error.h"
+#include "hexcmap/core/stopwatch.h"
 #include "hexcmap/geometry/boundary_surface.h"
 #include "hexcmap/geometry/features.h"
 #include "hexcmap/geometry/shape.h"
@@ -19,7 +20,6 @@ namespace hexcmap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 Structure_counts counts_of(const Base_complex_info& b) {
   return {b.nodes, b.edges, b.faces, b.components, b.blocks, b.singularity_signature};

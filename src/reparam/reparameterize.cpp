@@ -9,6 +9,7 @@
 #include <chrono>
 #include <unordered_map>
 
+#include "hexcmap/core/stopwatch.h"
 #include "reparameterization.h"
 
 namespace hexcmap {
@@ -16,7 +17,6 @@ namespace reparam_detail {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 

@@ -12,10 +12,6 @@ namespace hexcmap::tools {
 const char* const report_hint =
     "; this is a fault of hexcmap, not of the input: please report it with the input file and the command line";
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::string fixed(double v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "hexcmap/core/stopwatch.h"
 #include "hexcmap/io/io.h"
 
 namespace hexcmap::tools {
@@ -30,8 +31,6 @@ enum Exit : int { ok = 0, bad_input = 1, usage = 2, internal = 3, refused = 4 };
 
 /// Appended to the message of an internal error.
 extern const char* const report_hint;
-
-double seconds_since(std::chrono::steady_clock::time_point t0);
 
 /// `v` with `digits` digits after the point.
 std::string fixed(double v, int digits = 4);
