@@ -42,14 +42,9 @@ Shape_report optimize_shape(Hex_mesh& mesh, const Boundary_surface& surface, con
   auto t = Clock::now();
 
   Untangle_options energy;
-  energy.surface = &surface;
-  energy.curves = &curves;
-  energy.role = &role;
   energy.sliding_weight = o.sliding_weight;
   energy.coverage_weight = o.coverage_weight;
-  std::vector<char> fixed(role.size(), 0);
-  for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
-  untangle(mesh, fixed, energy);
+  untangle_sliding(mesh, surface, curves, role, energy);
   smooth(mesh, surface, curves, role);
   polish(mesh, surface, curves, role);
   r.seconds_energy = seconds_since(t);

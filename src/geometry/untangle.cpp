@@ -331,4 +331,14 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
   return r;
 }
 
+Untangle_report untangle_sliding(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                                 const std::vector<Vertex_role>& role, Untangle_options o) {
+  o.surface = &surface;
+  o.curves = &curves;
+  o.role = &role;
+  std::vector<char> fixed(role.size(), 0);
+  for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
+  return untangle(mesh, fixed, o);
+}
+
 }  // namespace hexcmap

@@ -76,14 +76,9 @@ void finish_geometry(const Boundary_surface& surface, const Feature_curves& curv
     keep_if_no_worse(smoothed);
     if (summarize_quality(m).inverted > 0) {
       Untangle_options sliding;
-      sliding.surface = &surface;
-      sliding.curves = &curves;
-      sliding.role = &role;
       sliding.sliding_weight = 1000;
-      std::vector<char> fixed(role.size(), 0);
-      for (std::size_t v = 0; v < role.size(); ++v) fixed[v] = role[v] == Vertex_role::corner;
       Hex_mesh untangled = m;
-      untangle(untangled, fixed, sliding);
+      untangle_sliding(untangled, surface, curves, role, sliding);
       smooth(untangled, surface, curves, role);
       keep_if_no_worse(untangled);
     }

@@ -60,4 +60,11 @@ struct Untangle_report {
 /// \pre fixed.size() == mesh.points.size()
 Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const Untangle_options& o = {});
 
+/// \pre role.size() == mesh.points.size()
+/// untangle() with the corners of `role` fixed and the boundary sliding on
+/// `surface` and `curves` by `role` (o's surface, curves and role are set
+/// to these; its other fields are kept).
+Untangle_report untangle_sliding(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
+                                 const std::vector<Vertex_role>& role, Untangle_options o = {});
+
 }  // namespace hexcmap
