@@ -30,10 +30,7 @@ void run(const std::string& name, const Hex_mesh& input) {
   const Boundary_features f = detect_features(input);
   const Boundary_surface surface(input);
   const Feature_curves curves(input, f);
-  std::vector<Vertex_role> role = f.role;
-  if (curves.empty())
-    for (Vertex_role& r : role)
-      if (r == Vertex_role::curve) r = Vertex_role::surface;
+  const std::vector<Vertex_role>& role = f.role;
   Hex_mesh m = input;
   std::vector<char> inner(m.points.size(), 0);
   for (std::size_t v = 0; v < inner.size(); ++v) inner[v] = role[v] == Vertex_role::interior;

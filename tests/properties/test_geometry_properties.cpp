@@ -78,10 +78,7 @@ RC_GTEST_PROP(GeometryProperties, ShapeOptimizationNeverLowersTheMinimumAndKeeps
   const Boundary_features features = detect_features(reference);
   const Boundary_surface surface(reference);
   const Feature_curves curves(reference, features);
-  std::vector<Vertex_role> role = features.role;
-  if (curves.empty())
-    for (Vertex_role& r : role)
-      if (r == Vertex_role::curve) r = Vertex_role::surface;
+  const std::vector<Vertex_role>& role = features.role;  // a curve vertex has a feature edge: curves is not empty
   Hex_mesh m = reference;
   std::vector<char> inner(m.points.size(), 0);
   for (std::size_t v = 0; v < inner.size(); ++v) inner[v] = role[v] == Vertex_role::interior;
