@@ -5,6 +5,9 @@
 #include <cmath>
 #include <memory>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "hexcmap/geometry/point_ops.h"
 
 namespace hexcmap {
@@ -125,6 +128,31 @@ Point3 ascent_direction(Hex_mesh& mesh, const std::vector<std::uint32_t>& hexes,
   return unit(g);
 }
 
+/// The vertices of `mesh` that are not corners and have hexes, in classes
+/// of which no two share a hex (greedy colouring in vertex order; each
+/// class in increasing vertex order).
+std::vector<std::vector<std::uint32_t>> sweep_classes(const Hex_mesh& mesh,
+                                                      const std::vector<std::vector<std::uint32_t>>& hexes_at,
+                                                      const std::vector<Vertex_role>& role) {
+  const std::size_t nv = mesh.points.size();
+  constexpr std::uint32_t none = ~std::uint32_t{0};
+  std::vector<std::uint32_t> colour(nv, none);
+  std::vector<std::size_t> seen_by;  // by colour: the last vertex + 1 whose hexes hold it
+  std::vector<std::vector<std::uint32_t>> classes;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (role[v] == Vertex_role::corner || hexes_at[v].empty()) continue;
+    for (const auto h : hexes_at[v])
+      for (const auto w : mesh.hexes[h])
+        if (colour[w] != none) seen_by[colour[w]] = v + 1;
+    std::uint32_t c = 0;
+    while (c < classes.size() && seen_by[c] == v + 1) ++c;
+    if (c == classes.size()) classes.emplace_back(), seen_by.push_back(0);
+    colour[v] = c;
+    classes[c].push_back(v);
+  }
+  return classes;
+}
+
 }  // namespace
 
 Smoothing_report polish(Hex_mesh& mesh, const Boundary_surface& surface, const Feature_curves& curves,
@@ -194,36 +222,54 @@ Smoothing_report smooth(Hex_mesh& mesh, const Boundary_surface& surface, const F
   // find what it found then (no move), so only the others are visited.
   std::vector<char> unsettled(nv, 1);
   const double floor = o.hold_minimum ? r.before.min : 2.0;
+  // One visit: vertex v moved to its best trial; returns whether it moved.
+  // It reads the points of v's hexes and writes v's only.
+  const auto visit = [&](std::uint32_t v) {
+    const Point3 old = mesh.points[v];
+    Point3 avg{0, 0, 0};
+    double edge = 0;
+    for (const auto n : neighbours[v]) {
+      for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
+      edge += distance(mesh.points[n], old) / static_cast<double>(neighbours[v].size());
+    }
+    // Trials: the blended average, then a pattern search around the
+    // current point (needed to pull inverted hexes out), best one kept.
+    std::vector<Point3> trials;
+    Point3 blend;
+    for (int k = 0; k < 3; ++k) blend[k] = (1 - o.step) * old[k] + o.step * avg[k];
+    trials.push_back(blend);
+    const Local_quality q_old = local_quality(mesh, hexes_at[v]);
+    if (q_old.inverted > 0 || q_old.min < 0.5 || o.hold_minimum)
+      for (const double h : {0.25, 0.1})
+        for (int k = 0; k < 3; ++k)
+          for (const int sgn : {-1, 1}) {
+            Point3 p = old;
+            p[k] += sgn * h * edge;
+            trials.push_back(p);
+          }
+    return move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old, floor, o.mean_gain);
+  };
+  // Gauss-Seidel by classes: the vertices of a class share no hex, so their
+  // visits neither read nor write each other's points and run in parallel;
+  // the classes run in turn.  The result does not depend on the threads.
+  const std::vector<std::vector<std::uint32_t>> classes = sweep_classes(mesh, hexes_at, role);
+  std::vector<char> moved;
   for (; r.passes < o.passes; ++r.passes) {
     std::size_t moves = 0;
-    for (std::uint32_t v = 0; v < nv; ++v) {
-      if (role[v] == Vertex_role::corner || neighbours[v].empty() || !unsettled[v]) continue;
-      unsettled[v] = 0;
-      const Point3 old = mesh.points[v];
-      Point3 avg{0, 0, 0};
-      double edge = 0;
-      for (const auto n : neighbours[v]) {
-        for (int k = 0; k < 3; ++k) avg[k] += mesh.points[n][k] / static_cast<double>(neighbours[v].size());
-        edge += distance(mesh.points[n], old) / static_cast<double>(neighbours[v].size());
-      }
-      // Trials: the blended average, then a pattern search around the
-      // current point (needed to pull inverted hexes out), best one kept.
-      std::vector<Point3> trials;
-      Point3 blend;
-      for (int k = 0; k < 3; ++k) blend[k] = (1 - o.step) * old[k] + o.step * avg[k];
-      trials.push_back(blend);
-      const Local_quality q_old = local_quality(mesh, hexes_at[v]);
-      if (q_old.inverted > 0 || q_old.min < 0.5 || o.hold_minimum)
-        for (const double h : {0.25, 0.1})
-          for (int k = 0; k < 3; ++k)
-            for (const int sgn : {-1, 1}) {
-              Point3 p = old;
-              p[k] += sgn * h * edge;
-              trials.push_back(p);
-            }
-      if (move_to_best_trial(mesh, v, hexes_at[v], trials, role[v], surface, curves, q_old, floor, o.mean_gain)) {
+    for (const auto& members : classes) {
+      moved.assign(members.size(), 0);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, members.size(), 64), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const std::uint32_t v = members[i];
+          if (!unsettled[v]) continue;
+          unsettled[v] = 0;
+          moved[i] = visit(v);
+        }
+      });
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        if (!moved[i]) continue;
         ++moves;
-        for (const auto h : hexes_at[v])
+        for (const auto h : hexes_at[members[i]])
           for (const auto w : mesh.hexes[h]) unsettled[w] = 1;
       }
     }

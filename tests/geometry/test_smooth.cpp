@@ -1,4 +1,7 @@
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <random>
 
 #include "hexcmap/generate/generators.h"
 #include "hexcmap/geometry/smooth.h"
@@ -47,6 +50,32 @@ TEST(Smooth, NeverMakesAGoodMeshWorse) {
   EXPECT_GE(r.after.min, r.before.min - 1e-9);
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_LT(hausdorff_ratio(m, reference), 0.02);
+}
+
+// The sweep's classes run in parallel: one thread and all cores must give
+// the same points, in both modes.
+TEST(Smooth, OneThreadAndAllCoresGiveTheSameMesh) {
+  const Hex_mesh reference = generate::grid(12, 12, 12);
+  const Boundary_features features = detect_features(reference);
+  Hex_mesh m = reference;
+  std::vector<char> moves(m.points.size());
+  for (std::size_t v = 0; v < moves.size(); ++v) moves[v] = features.role[v] != Vertex_role::corner;
+  std::mt19937_64 rng(5);
+  ASSERT_GT(generate::shake_vertices(m, moves, 0.45, rng), 1000u);
+  const Boundary_surface surface(reference);
+  const Feature_curves curves(reference, features);
+  for (const bool hold_minimum : {false, true}) {
+    Smoothing_options o;
+    o.hold_minimum = hold_minimum;
+    Hex_mesh serial = m, parallel = m;
+    {
+      const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+      smooth(serial, surface, curves, features.role, o);
+    }
+    const Smoothing_report r = smooth(parallel, surface, curves, features.role, o);
+    EXPECT_GT(r.moves, 100u);
+    EXPECT_EQ(serial.points, parallel.points);
+  }
 }
 
 // Interior vertices of a 4x4x4 grid pushed along x in alternate layers: no

@@ -1,7 +1,10 @@
 // hexcmap/geometry/smooth.h -- guarded smoothing of vertex positions after
 // topology changes (a first version of the §5.3 optimization; plain arrays).
 //
-// Each pass visits every free vertex once (Gauss-Seidel) and tries the
+// Each pass visits every free vertex once (Gauss-Seidel, class by class of
+// a colouring in which no two vertices of a class share a hex; a class's
+// visits run in parallel on oneTBB, and the result does not depend on the
+// number of threads) and tries the
 // average of its edge neighbours blended by `step`, and, where one of its
 // hexes is inverted or poor (scaled Jacobian < 0.5), a pattern search of
 // steps of 0.25 and 0.1 times its mean edge length along the axes.  A
