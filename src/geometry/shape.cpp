@@ -44,6 +44,7 @@ Shape_report optimize_shape(Hex_mesh& mesh, const Boundary_surface& surface, con
   Untangle_options energy;
   energy.sliding_weight = o.sliding_weight;
   energy.coverage_weight = o.coverage_weight;
+  energy.slide_refresh_iterations = 10;
   untangle_sliding(mesh, surface, curves, role, energy);
   smooth(mesh, surface, curves, role);
   polish(mesh, surface, curves, role);

@@ -280,45 +280,62 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
   const auto position = [&](std::size_t v) {
     return Point3{x[3 * p.slot[v]], x[3 * p.slot[v] + 1], x[3 * p.slot[v] + 2]};
   };
+  std::vector<std::uint32_t> sliders;  // the sliding vertices, in id order
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (slides(v)) sliders.push_back(static_cast<std::uint32_t>(v));
+  // Each sliding vertex's closest point on what it slides on, and there the
+  // normal or tangent; with `snap`, the vertex moved there.
   const auto refresh_slides = [&](bool snap) {
-    p.slides.clear();
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (!slides(v)) continue;
-      Slide sl;
-      sl.vertex = static_cast<std::uint32_t>(v);
-      sl.curve = (*o.role)[v] == Vertex_role::curve;
-      sl.q = sl.curve ? o.curves->closest_point(position(v), sl.dir) : o.surface->closest_point(position(v), sl.dir);
-      const double s = vertex_scale[v] / hexes_at[v];
-      sl.weight = o.sliding_weight / (s * s);
-      if (snap)
-        for (int k = 0; k < 3; ++k) x[3 * p.slot[v] + k] = sl.q[k];
-      p.slides.push_back(sl);
-    }
+    p.slides.resize(sliders.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sliders.size(), 256), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const std::uint32_t v = sliders[i];
+        Slide& sl = p.slides[i];
+        sl.vertex = v;
+        sl.curve = (*o.role)[v] == Vertex_role::curve;
+        sl.q = sl.curve ? o.curves->closest_point(position(v), sl.dir) : o.surface->closest_point(position(v), sl.dir);
+        const double s = vertex_scale[v] / hexes_at[v];
+        sl.weight = o.sliding_weight / (s * s);
+        if (snap)
+          for (int k = 0; k < 3; ++k) x[3 * p.slot[v] + k] = sl.q[k];
+      }
+    });
+  };
+  // Each reference sample's closest point on the mesh's boundary as it is.
+  const auto refresh_coverage = [&] {
     if (!sliding || o.coverage_weight <= 0) return;
     Hex_mesh now = mesh;
     for (std::size_t v = 0; v < now.points.size(); ++v)
       if (p.slot[v] >= 0) now.points[v] = position(v);
     const Boundary_surface own(now);
-    p.attractors.clear();
-    for (const Point3& target : o.surface->samples()) {
-      Attractor a;
-      a.target = target;
-      own.closest_point(target, a.at);
-      double s = 0;
-      for (const auto v : a.at.quad) s += vertex_scale[v] / hexes_at[v] / 4;
-      a.weight = o.coverage_weight / (s * s);
-      p.attractors.push_back(a);
-    }
+    const std::vector<Point3>& samples = o.surface->samples();
+    p.attractors.resize(samples.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 256), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        Attractor& a = p.attractors[i];
+        a.target = samples[i];
+        own.closest_point(a.target, a.at);
+        double s = 0;
+        for (const auto v : a.at.quad) s += vertex_scale[v] / hexes_at[v] / 4;
+        a.weight = o.coverage_weight / (s * s);
+      }
+    });
   };
   double min_det = 0;
   p.eps = 1;
   refresh_slides(false);
+  refresh_coverage();
   p.evaluate(x, g, &min_det);
   for (; r.outer_iterations < o.outer_iterations; ++r.outer_iterations) {
     // e follows the smallest determinant (Garanzha et al., section 4).
     p.eps = min_det > 0 ? std::max(1e-6, 0.1 * p.eps) : std::sqrt(1e-8 + 0.04 * min_det * min_det);
-    lbfgs(p, x, o.inner_iterations);
+    const int chunk = sliding && o.slide_refresh_iterations > 0 ? o.slide_refresh_iterations : o.inner_iterations;
+    for (int done = 0; done < o.inner_iterations; done += chunk) {
+      if (done > 0) refresh_slides(false);
+      lbfgs(p, x, std::min(chunk, o.inner_iterations - done));
+    }
     refresh_slides(false);
+    refresh_coverage();
     p.evaluate(x, g, &min_det);
     if (min_det > 0.05 && r.outer_iterations >= 2) break;
   }

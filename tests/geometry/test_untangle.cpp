@@ -59,45 +59,73 @@ TEST(Untangle, OneThreadAndAllCoresGiveTheSameMesh) {
   EXPECT_NE(serial.points, m.points);
 }
 
-TEST(Untangle, SlidingBoundaryStaysOnTheReferenceAndCornersStay) {
-  // A grid whose boundary vertices were pushed along their faces and off
-  // them: with sliding they end on the reference surface (or edges), the 8
-  // corners where they were, and nothing inverted.
-  const Hex_mesh reference = generate::grid(4, 4, 4);
+/// `reference` (a box with features f) with its vertices but the corners
+/// pushed by up to 0.3 along their faces and off them.
+Hex_mesh shaken_box(const Boundary_features& f, const Hex_mesh& reference) {
   Hex_mesh m = reference;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> shake(-0.3, 0.3);
   for (auto& p : m.points)
     for (double& x : p) x += shake(rng);
-  const Boundary_features f = detect_features(reference);
   for (std::size_t v = 0; v < m.points.size(); ++v)
     if (f.role[v] == Vertex_role::corner) m.points[v] = reference.points[v];
+  return m;
+}
+
+TEST(Untangle, SlidingBoundaryStaysOnTheReferenceAndCornersStay) {
+  // With sliding the pushed vertices end on the reference surface (or
+  // edges), the 8 corners where they were, and nothing inverted; with the
+  // slides refreshed once per outer iteration and every 10 L-BFGS steps.
+  const Hex_mesh reference = generate::grid(4, 4, 4);
+  const Boundary_features f = detect_features(reference);
   const Boundary_surface surface(reference);
   const Feature_curves curves(reference, f);
+  for (const int refresh : {0, 10}) {
+    Hex_mesh m = shaken_box(f, reference);
+    Untangle_options o;
+    o.sliding_weight = 1000;
+    o.coverage_weight = 3;
+    o.slide_refresh_iterations = refresh;
+    untangle_sliding(m, surface, curves, f.role, o);
+    EXPECT_EQ(summarize_quality(m).inverted, 0u);
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+      if (f.role[v] == Vertex_role::corner) {
+        EXPECT_EQ(m.points[v], reference.points[v]);
+      }
+      if (f.role[v] == Vertex_role::surface) {
+        EXPECT_LT(surface.distance(m.points[v]), 1e-9);
+      }
+      if (f.role[v] == Vertex_role::curve) {
+        const Point3 c = curves.closest_point(m.points[v]);
+        EXPECT_NEAR(c[0], m.points[v][0], 1e-9);
+        EXPECT_NEAR(c[1], m.points[v][1], 1e-9);
+        EXPECT_NEAR(c[2], m.points[v][2], 1e-9);
+      }
+    }
+    EXPECT_LT(hausdorff_ratio(m, reference), 1e-9);  // the same box again
+  }
+}
+
+// The slides and the coverage attractors are refreshed in parallel: one
+// thread and all cores give the same points.
+TEST(Untangle, SlidingOnOneThreadAndAllCoresGivesTheSameMesh) {
+  const Hex_mesh reference = generate::grid(10, 10, 10);
+  const Boundary_features f = detect_features(reference);
+  const Boundary_surface surface(reference);
+  const Feature_curves curves(reference, f);
+  const Hex_mesh m = shaken_box(f, reference);
   Untangle_options o;
-  o.surface = &surface;
-  o.curves = &curves;
-  o.role = &f.role;
   o.sliding_weight = 1000;
   o.coverage_weight = 3;
-  const std::vector<char> none(m.points.size(), 0);
-  untangle(m, none, o);
-  EXPECT_EQ(summarize_quality(m).inverted, 0u);
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    if (f.role[v] == Vertex_role::corner) {
-      EXPECT_EQ(m.points[v], reference.points[v]);
-    }
-    if (f.role[v] == Vertex_role::surface) {
-      EXPECT_LT(surface.distance(m.points[v]), 1e-9);
-    }
-    if (f.role[v] == Vertex_role::curve) {
-      const Point3 c = curves.closest_point(m.points[v]);
-      EXPECT_NEAR(c[0], m.points[v][0], 1e-9);
-      EXPECT_NEAR(c[1], m.points[v][1], 1e-9);
-      EXPECT_NEAR(c[2], m.points[v][2], 1e-9);
-    }
+  o.slide_refresh_iterations = 10;
+  Hex_mesh serial = m, parallel = m;
+  {
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    untangle_sliding(serial, surface, curves, f.role, o);
   }
-  EXPECT_LT(hausdorff_ratio(m, reference), 1e-9);  // the same box again
+  untangle_sliding(parallel, surface, curves, f.role, o);
+  EXPECT_EQ(serial.points, parallel.points);
+  EXPECT_NE(serial.points, m.points);
 }
 
 TEST(Untangle, LeavesAGoodMeshGood) {

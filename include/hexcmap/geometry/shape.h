@@ -5,7 +5,8 @@
 // Let m be the mesh's minimum scaled Jacobian at the start.
 //  1. Energy: the foldover-free energy of geometry/untangle.h over every
 //     vertex but the corners, boundary vertices sliding on the reference
-//     surface and feature curves with its coverage term, then smooth() and
+//     surface and feature curves with its coverage term (their closest
+//     points refreshed every 10 L-BFGS iterations), then smooth() and
 //     polish().  The energy lowers the summed distortion of all hexes: it
 //     raises the mean and may lower the minimum.
 //  2. Guard: every hex below m has its vertices put back where they were

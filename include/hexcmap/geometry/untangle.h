@@ -30,12 +30,18 @@ struct Untangle_options {
   /// and whose role is surface or curve move too, held near the reference
   /// by a penalty sliding_weight * (distance to the tangent plane of
   /// `surface`, or to the tangent line of `curves`, at their closest point
-  /// / hex scale)^2, refreshed every outer iteration, and are projected onto
-  /// the surface or curves at the end.  Corners do not move.
+  /// / hex scale)^2, refreshed every outer iteration (and every
+  /// slide_refresh_iterations), and are projected onto the surface or
+  /// curves at the end.  Corners do not move.
   const Boundary_surface* surface = nullptr;
   const Feature_curves* curves = nullptr;         ///< \see surface
   const std::vector<Vertex_role>* role = nullptr; ///< by vertex; \see surface
   double sliding_weight = 100;                    ///< \see surface
+  /// With sliding and > 0: the sliding vertices' closest points and
+  /// tangents are also refreshed every this many L-BFGS iterations (a
+  /// stale tangent lets a vertex wander along it, off a curved reference,
+  /// and the end's projection then moves it back).  The L-BFGS restarts.
+  int slide_refresh_iterations = 0;
   /// Coverage, with sliding: each sample of `surface` pulls the closest
   /// point of the mesh's own boundary toward it (weight coverage_weight /
   /// hex scale^2, spread over that quad's vertices), so that no part of the
