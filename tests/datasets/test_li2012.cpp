@@ -244,8 +244,7 @@ TEST(Li2012Align, SearchAlignmentMeetsTheTargets) {
 // Hausdorff ratio <= 0.01, the singularity kept, and components and scaled
 // Jacobian at least as good as the Table 1 issue's bars (the paper's
 // counts and quality) where they are met; where not, the values the README's
-// Table 1 gives, as a floor (Bone's minimum, Sculpture-A's and Fertility's
-// components).
+// Table 1 gives, as a floor (Sculpture-A's and Fertility's components).
 TEST(Li2012Align, DefaultAlignmentMeetsTheReparameterizationBars) {
   const char* root = std::getenv("HEXCMAP_DATASETS");
   if (!root) GTEST_SKIP() << "HEXCMAP_DATASETS is unset: the published meshes are not here";
@@ -254,7 +253,7 @@ TEST(Li2012Align, DefaultAlignmentMeetsTheReparameterizationBars) {
     std::size_t components;
     double sj_min, sj_mean;
   };
-  const Row rows[] = {{"fandisk/fandisk.mesh", 30, 0.413, 0.93},     {"bone/bone.mesh", 48, 0.55, 0.92},
+  const Row rows[] = {{"fandisk/fandisk.mesh", 30, 0.413, 0.93},     {"bone/bone.mesh", 48, 0.577, 0.92},
                       {"rod/rod.mesh", 33, 0.527, 0.93},             {"hanger/hanger.mesh", 41, 0.448, 0.94},
                       {"joint/joint.mesh", 59, 0.724, 0.97},         {"sculpture/sculpture-A.mesh", 21, 0.426, 0.89},
                       {"impeller/impeller.mesh", 326, 0.238, 0.92},  {"rockerarm/rockerarm.mesh", 291, 0.145, 0.86},
