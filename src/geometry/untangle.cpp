@@ -326,9 +326,15 @@ Untangle_report untangle(Hex_mesh& mesh, const std::vector<char>& fixed, const U
   refresh_slides(false);
   refresh_coverage();
   p.evaluate(x, g, &min_det);
+  std::vector<double> x_before;
   for (; r.outer_iterations < o.outer_iterations; ++r.outer_iterations) {
     // e follows the smallest determinant (Garanzha et al., section 4).
-    p.eps = min_det > 0 ? std::max(1e-6, 0.1 * p.eps) : std::sqrt(1e-8 + 0.04 * min_det * min_det);
+    const double eps = min_det > 0 ? std::max(1e-6, 0.1 * p.eps) : std::sqrt(1e-8 + 0.04 * min_det * min_det);
+    // An iteration that starts where the last one did, with its e, ends
+    // there too (the L-BFGS found no step): so would all after it.
+    if (r.outer_iterations > 0 && eps == p.eps && x == x_before) break;
+    p.eps = eps;
+    x_before = x;
     const int chunk = sliding && o.slide_refresh_iterations > 0 ? o.slide_refresh_iterations : o.inner_iterations;
     for (int done = 0; done < o.inner_iterations; done += chunk) {
       if (done > 0) refresh_slides(false);

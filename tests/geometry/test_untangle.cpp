@@ -128,6 +128,20 @@ TEST(Untangle, SlidingOnOneThreadAndAllCoresGivesTheSameMesh) {
   EXPECT_NE(serial.points, m.points);
 }
 
+// A vertex pushed through its neighbours and held there: the energy cannot
+// untangle its hexes.  Once an outer iteration ends where it started, with
+// the same e, the untangling stops instead of repeating it.
+TEST(Untangle, StopsWhenAnIterationCanMoveNothing) {
+  Hex_mesh m = generate::grid(4, 4, 4);
+  std::vector<char> fixed(m.points.size(), 1);
+  const auto id = [](int x, int y, int z) { return static_cast<std::size_t>((z * 5 + y) * 5 + x); };
+  m.points[id(2, 2, 2)] = {2.2, 2.1, 3.6};
+  fixed[id(1, 2, 2)] = 0;  // a neighbour free to move, which cannot undo the fold
+  const Untangle_report r = untangle(m, fixed);
+  EXPECT_GT(r.inverted_corners_after, 0u);
+  EXPECT_LT(r.outer_iterations, Untangle_options{}.outer_iterations);
+}
+
 TEST(Untangle, LeavesAGoodMeshGood) {
   Hex_mesh m = generate::singular_column(5, 2, 3);
   std::vector<char> fixed(m.points.size(), 0);
