@@ -422,7 +422,7 @@ int main(int argc, char** argv) {
   add_reading_options(app, rd);
   unsigned threads = 0;
   app.add_option("--threads", threads,
-                 "threads of the parallel parts (untangling, structure domains, Hausdorff ratio; default: all cores)")
+                 "threads of the parallel parts (untangling, smoothing, structure domains, Hausdorff ratio; default: all cores)")
       ->check(CLI::Range(1u, 256u))
       ->group("Parallelism");
   Writing w;
